@@ -1,0 +1,31 @@
+cmake_minimum_required(VERSION 3.25)
+project(DeltaPick VERSION 0.1.0
+        DESCRIPTION "Operator application for camera-guided 4-DOF delta pickers"
+        LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(DELTAPICK_WERROR "Treat compiler warnings as errors" OFF)
+option(DELTAPICK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(DELTAPICK_BUILD_TESTS "Build the QtTest suite" ON)
+option(DELTAPICK_BUILD_GUI "Build the Qt Widgets user interface and the deltapick application" ON)
+
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Test SerialPort SerialBus Network Sql)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+qt_standard_project_setup()
+
+include(cmake/DeltaPickWarnings.cmake)
+
+add_subdirectory(core)
+if(DELTAPICK_BUILD_GUI)
+  add_subdirectory(ui)
+  add_subdirectory(app)
+endif()
+
+if(DELTAPICK_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

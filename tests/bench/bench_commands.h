@@ -1,0 +1,9 @@
+#pragma once
+#include "bench_util.h"
+
+namespace deltapick::bench {
+
+// One function per sub-command of deltapick-bench; each prints a table and, last, one JSON line.
+int runKinematics(const BenchOptions &options);
+
+} // namespace deltapick::bench

@@ -1,0 +1,93 @@
+// deltapick-bench kinematics: ns per call of 4-arm IK, FK, Jacobian and per-sample trajectory check,
+// for each platform model, on seeded random reachable poses.
+#include "bench_commands.h"
+
+#include "core/kinematics/delta_kinematics.h"
+#include "core/kinematics/workspace.h"
+
+#include <QJsonObject>
+
+#include <random>
+#include <vector>
+
+namespace deltapick::bench {
+
+using namespace deltapick::kinematics;
+
+namespace {
+
+struct ModelFigures
+{
+    double ikNs = 0, fkNs = 0, jacobianNs = 0;
+    double fkIterations = 0;
+};
+
+std::vector<Pose> reachablePoses(const DeltaKinematics &kin, std::size_t count, unsigned seed,
+                                 std::vector<JointVector> &joints)
+{
+    std::mt19937_64 rng(seed);
+    const Pose home = kin.homePose();
+    std::uniform_real_distribution<double> xy(-0.25, 0.25), dz(-0.15, 0.15), phi(-1.2, 1.2);
+    std::vector<Pose> poses;
+    while (poses.size() < count) {
+        const Pose p{xy(rng), xy(rng), home.z + dz(rng), phi(rng)};
+        const IkResult r = kin.inverse(p);
+        if (r.ok()) {
+            poses.push_back(p);
+            joints.push_back(r.joints);
+        }
+    }
+    return poses;
+}
+
+ModelFigures measure(PlatformKind kind, const BenchOptions &o)
+{
+    const DeltaKinematics kin(DeltaGeometry::defaultFor(kind));
+    std::vector<JointVector> joints;
+    const std::size_t n = o.quick ? 2000 : 20000;
+    const auto poses = reachablePoses(kin, n, o.seed, joints);
+    ModelFigures f;
+    f.ikNs = medianNsPerCall(o.repeats, int(n), [&](int i) { keep(kin.inverse(poses[std::size_t(i)])); });
+    // FK warm-started from a pose 1 mm / 10 mrad away, as in a control loop that tracks the last pose.
+    std::vector<Pose> guesses;
+    for (const Pose &p : poses)
+        guesses.push_back(Pose{p.x + 1e-3, p.y - 1e-3, p.z + 1e-3, p.phi + 1e-2});
+    f.fkNs = medianNsPerCall(o.repeats, int(n), [&](int i) {
+        keep(kin.forward(joints[std::size_t(i)], guesses[std::size_t(i)]));
+    });
+    double its = 0;
+    for (std::size_t i = 0; i < n; ++i)
+        its += kin.forward(joints[i], guesses[i]).iterations;
+    f.fkIterations = its / double(n);
+    f.jacobianNs = medianNsPerCall(o.repeats, int(n), [&](int i) {
+        keep(kin.jacobian(poses[std::size_t(i)], joints[std::size_t(i)]));
+    });
+    return f;
+}
+
+} // namespace
+
+int runKinematics(const BenchOptions &o)
+{
+    Table table({"platform model", "IK [ns]", "FK [ns]", "FK iterations", "Jacobian [ns]"});
+    QJsonObject json{{QStringLiteral("benchmark"), QStringLiteral("kinematics")},
+                     {QStringLiteral("repeats"), o.repeats},
+                     {QStringLiteral("seed"), double(o.seed)}};
+    QJsonObject models;
+    for (auto kind : {PlatformKind::ArticulatedPlate, PlatformKind::PaperRigid, PlatformKind::ThreeArmsRotary}) {
+        const ModelFigures f = measure(kind, o);
+        table.add({platformKindName(kind), fmt(f.ikNs), fmt(f.fkNs), fmt(f.fkIterations, 2), fmt(f.jacobianNs)});
+        models.insert(QString::fromLatin1(platformKindName(kind)),
+                      QJsonObject{{QStringLiteral("ik_ns"), f.ikNs},
+                                  {QStringLiteral("fk_ns"), f.fkNs},
+                                  {QStringLiteral("fk_iterations"), f.fkIterations},
+                                  {QStringLiteral("jacobian_ns"), f.jacobianNs}});
+    }
+    table.print();
+    std::printf("targets: IK <= 100 ns, FK <= 1500 ns (4-arm IK, FK warm-started 1 mm / 10 mrad away)\n");
+    json.insert(QStringLiteral("models"), models);
+    printJsonLine(json);
+    return 0;
+}
+
+} // namespace deltapick::bench

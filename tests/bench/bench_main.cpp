@@ -1,0 +1,63 @@
+// deltapick-bench: measurement programs (not tests). Each sub-command prints a readable table and, as
+// its last line, one JSON object with every figure. See docs/benchmarks.md.
+#include "bench_commands.h"
+
+#include <QCommandLineParser>
+#include <QCoreApplication>
+
+#include <cstdio>
+
+using namespace deltapick::bench;
+
+namespace {
+
+struct Command
+{
+    const char *name;
+    const char *description;
+    int (*run)(const BenchOptions &);
+};
+
+constexpr Command kCommands[] = {
+    {"kinematics", "ns per 4-arm IK, FK, Jacobian and per-sample path check, per platform model", &runKinematics},
+};
+
+} // namespace
+
+int main(int argc, char **argv)
+{
+    QCoreApplication app(argc, argv);
+    QCoreApplication::setApplicationName(QStringLiteral("deltapick-bench"));
+    QCommandLineParser parser;
+    parser.setApplicationDescription(QStringLiteral("DeltaPick benchmarks. Sub-commands:\n") + [] {
+        QString s;
+        for (const auto &c : kCommands)
+            s += QStringLiteral("  %1  %2\n").arg(QLatin1String(c.name), -12).arg(QLatin1String(c.description));
+        return s;
+    }());
+    parser.addHelpOption();
+    parser.addPositionalArgument(QStringLiteral("command"), QStringLiteral("benchmark to run"));
+    const QCommandLineOption quick(QStringLiteral("quick"), QStringLiteral("Fewer iterations (smoke run)."));
+    const QCommandLineOption repeats(QStringLiteral("repeats"), QStringLiteral("Repeated runs, median reported."),
+                                     QStringLiteral("n"), QStringLiteral("7"));
+    const QCommandLineOption seed(QStringLiteral("seed"), QStringLiteral("Random seed."), QStringLiteral("n"),
+                                  QStringLiteral("12345"));
+    parser.addOptions({quick, repeats, seed});
+    parser.process(app);
+
+    const QStringList args = parser.positionalArguments();
+    if (args.size() != 1) {
+        std::fprintf(stderr, "%s", qPrintable(parser.helpText()));
+        return 2;
+    }
+    BenchOptions options;
+    options.quick = parser.isSet(quick);
+    options.repeats = std::max(1, parser.value(repeats).toInt());
+    options.seed = parser.value(seed).toUInt();
+    for (const auto &c : kCommands) {
+        if (args.front() == QLatin1String(c.name))
+            return c.run(options);
+    }
+    std::fprintf(stderr, "unknown benchmark '%s'\n%s", qPrintable(args.front()), qPrintable(parser.helpText()));
+    return 2;
+}
