@@ -13,7 +13,7 @@ struct DriveTrain
 {
     double motorMaxRpm = 3000.0;          ///< motor speed limit [rpm] (SME80S rated speed)
     double gearRatio = 50.0;              ///< N: motor turns per joint turn (Apex PEII 120, 1:50)
-    double jointMaxAcceleration = 60.0;   ///< [rad/s²] (assumption)
+    double jointMaxAcceleration = 150.0;  ///< [rad/s²] (assumption, docs/geometry.md)
     double jointMaxJerk = 3000.0;         ///< [rad/s³] (assumption)
 
     /// Joint speed limit [rad/s]: motorMaxRpm / N in rad/s (6.28 rad/s for 3000 rpm and 1:50).
