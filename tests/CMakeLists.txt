@@ -18,7 +18,7 @@ function(deltapick_add_test)
     ENVIRONMENT "QT_QPA_PLATFORM=offscreen;DELTAPICK_SOURCE_DIR=${PROJECT_SOURCE_DIR};DELTAPICK_BINARY_DIR=${PROJECT_BINARY_DIR}")
 endfunction()
 
-foreach(area kinematics motion config control rig ui bench)
+foreach(area kinematics motion config control drivebus rig ui bench io fuzz)
   if(area STREQUAL "ui" AND NOT DELTAPICK_BUILD_GUI)
     continue()
   endif()

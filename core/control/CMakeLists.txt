@@ -3,4 +3,10 @@ deltapick_add_core_library(control
     joint_controller.h joint_controller.cpp
     joint_limiter.h joint_limiter.cpp
     telemetry_ring.h
-  LINKS Eigen3::Eigen)
+    cycle_statistics.h cycle_statistics.cpp
+    motion_types.h motion_types.cpp
+    drive_commands.h drive_commands.cpp
+    motion_controller.h motion_controller.cpp
+    motion_thread.h motion_thread.cpp
+  LINKS deltapick::kinematics deltapick::motion deltapick::drivebus Eigen3::Eigen Qt6::Core)
+set_target_properties(deltapick_control PROPERTIES AUTOMOC ON)

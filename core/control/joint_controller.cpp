@@ -39,7 +39,9 @@ double JointController::update(const JointControlInput &in)
     const double T = in.period;
     double predicted = in.measured;
     const int d = std::clamp(g.delayCycles, 0, int(m_pending.size()));
-    if (feedForward) {
+    if (feedForward && in.horizon >= 0.0 && std::isfinite(in.horizon)) {
+        predicted += in.horizon * m_pending[0];
+    } else if (feedForward) {
         for (int j = 0; j < d; ++j)
             predicted += T * m_pending[std::size_t(j)];
     }

@@ -54,6 +54,10 @@ struct JointControlInput
     double desiredAfter = 0.0;///< q_d(t_{k+d+1}) [rad]
     double measured = 0.0;    ///< q_k [rad]
     double period = 0.0;      ///< measured cycle period T_k [s]
+    /// FF+PID: time from the measurement until this command takes effect [s]. When ≥ 0 the prediction
+    /// is q̂ = q_k + horizon · u_{k−1} (the previous command still acts until then); when < 0 the
+    /// controller assumes delayCycles whole periods.
+    double horizon = -1.0;
 };
 
 class JointController

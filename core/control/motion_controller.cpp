@@ -1,0 +1,869 @@
+#include "core/control/motion_controller.h"
+
+#include "core/control/drive_commands.h"
+#include "core/drivebus/drive_bus.h"
+#include "core/drivebus/kinco_requests.h"
+#include "core/drives/ds402.h"
+#include "core/drives/kinco_registers.h"
+#include "core/drives/kinco_units.h"
+#include "core/modbus/wire_timing.h"
+#include "core/motion/trajectory_check.h"
+
+#include <QEventLoop>
+#include <QLoggingCategory>
+
+#include <chrono>
+#include <cmath>
+
+Q_LOGGING_CATEGORY(lcMotion, "deltapick.motion")
+
+namespace deltapick::control {
+
+using drivebus::DriveBus;
+using drivebus::Transaction;
+using drivebus::TransactionResults;
+using kinematics::JointVector;
+using kinematics::Pose;
+namespace kinco = drives::kinco;
+namespace ds402 = drives::ds402;
+
+namespace {
+
+std::int64_t steadyNs()
+{
+    return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+bool isPositionRead(const drivebus::TransactionResult &r)
+{
+    return r.kind == Transaction::Kind::Read && r.requestAddress == int(kinco::registerAddress(kinco::RegisterId::ActualPosition));
+}
+
+bool isStatusRead(const drivebus::TransactionResult &r)
+{
+    return r.kind == Transaction::Kind::Read && r.requestAddress == int(kinco::registerAddress(kinco::RegisterId::Statusword));
+}
+
+QString hex4(unsigned v)
+{
+    return QStringLiteral("0x%1").arg(v, 4, 16, QLatin1Char('0'));
+}
+
+QString errorBits(std::uint16_t bits)
+{
+    QStringList names;
+    for (int b = 0; b < 16; ++b) {
+        if (bits & (1u << b))
+            names << QString::fromLatin1(kinco::errorBitName(std::uint16_t(1u << b)));
+    }
+    return names.isEmpty() ? QStringLiteral("none") : names.join(QStringLiteral(", "));
+}
+
+} // namespace
+
+MotionController::MotionController(const MotionConfig &config, std::shared_ptr<TelemetryBuffer> telemetry, QObject *parent)
+    : QObject(parent)
+    , m_config(config)
+    , m_telemetry(std::move(telemetry))
+    , m_kin(config.geometry)
+    , m_limiter(config.limiterConfig())
+    , m_cycleTimer(this)
+    , m_reconnectTimer(this)
+{
+    qRegisterMetaType<MotionState>();
+    qRegisterMetaType<CycleStatistics>();
+    qRegisterMetaType<JogMode>();
+    m_startNs = steadyNs();
+    m_envelope = kinematics::WorkspaceEnvelope::compute(m_kin);
+    for (auto &c : m_controllers)
+        c.setGains(config.gains);
+    m_pose = m_kin.homePose();
+    m_holdPose = m_pose;
+    m_cycleTimer.setSingleShot(true);
+    m_cycleTimer.setTimerType(Qt::PreciseTimer);
+    connect(&m_cycleTimer, &QTimer::timeout, this, &MotionController::startCycle);
+    m_reconnectTimer.setInterval(1000);
+    connect(&m_reconnectTimer, &QTimer::timeout, this, &MotionController::connectDrives);
+}
+
+MotionController::~MotionController()
+{
+    shutdown(200);
+}
+
+double MotionController::now() const
+{
+    return double(steadyNs() - m_startNs) * 1e-9;
+}
+
+QString MotionController::driveName(int bus, int drive) const
+{
+    const auto &b = m_config.buses.value(bus);
+    const auto &d = b.drives.value(drive);
+    return QStringLiteral("drive of joint %1 (%2, id %3)").arg(d.joint + 1).arg(b.name).arg(d.slaveId);
+}
+
+void MotionController::setState(MotionState state, const QString &reason)
+{
+    if (state == m_state && reason.isEmpty())
+        return;
+    if (state != m_state)
+        qCInfo(lcMotion) << motionStateName(m_state) << "->" << motionStateName(state) << reason;
+    m_state = state;
+    emit stateChanged(state, reason);
+}
+
+bool MotionController::allBusesOpen() const
+{
+    if (m_buses.isEmpty())
+        return false;
+    for (const DriveBus *b : m_buses) {
+        if (!b->isOpen())
+            return false;
+    }
+    return true;
+}
+
+// --- lifecycle --------------------------------------------------------------------------------
+
+void MotionController::connectDrives()
+{
+    if (m_buses.isEmpty()) {
+        for (int b = 0; b < int(m_config.buses.size()); ++b) {
+            auto *bus = new DriveBus(m_config.buses[b], this);
+            connect(bus, &DriveBus::batchFinished, this,
+                    [this, b](quint64 token, const TransactionResults &r) { onBatchFinished(b, token, r); });
+            connect(bus, &DriveBus::connectionLost, this, [this, b](const QString &why) { onBusLost(b, why); });
+            connect(bus, &DriveBus::connected, this, [this] {
+                if (m_phase == Phase::Idle && allBusesOpen())
+                    startCycle();
+            });
+            m_buses << bus;
+            m_drives << QVector<DriveRuntime>(m_config.buses[b].drives.size());
+        }
+        m_results.resize(m_buses.size());
+    }
+    QStringList failures;
+    for (DriveBus *bus : m_buses) {
+        if (!bus->isOpen() && !bus->open())
+            failures << bus->lastError();
+    }
+    if (!failures.isEmpty()) {
+        if (!m_reconnectTimer.isActive())
+            setState(MotionState::Disconnected, failures.join(QStringLiteral("; ")));
+        return;
+    }
+    m_reconnectTimer.stop();
+    if (m_phase == Phase::Idle && allBusesOpen())
+        startCycle();
+}
+
+void MotionController::disconnectDrives()
+{
+    shutdown(300);
+    setState(MotionState::Disconnected, QStringLiteral("disconnected by the operator"));
+}
+
+void MotionController::shutdown(int timeoutMs)
+{
+    m_cycleTimer.stop();
+    m_reconnectTimer.stop();
+    m_trajectory.reset();
+    m_jogging = false;
+    m_command.setZero();
+    if (m_buses.isEmpty())
+        return;
+    // Let a batch in flight finish, then leave every drive at zero speed and disabled.
+    QEventLoop loop;
+    QTimer deadline;
+    deadline.setSingleShot(true);
+    connect(&deadline, &QTimer::timeout, &loop, &QEventLoop::quit);
+    deadline.start(timeoutMs);
+    auto anyBusy = [this] {
+        for (const DriveBus *b : m_buses)
+            if (b->busy())
+                return true;
+        return false;
+    };
+    m_phase = Phase::Idle;
+    ++m_token; // results of the cycle in flight are ignored from now on
+    while (anyBusy() && deadline.isActive())
+        loop.processEvents(QEventLoop::WaitForMoreEvents, 5);
+    int pending = 0;
+    for (DriveBus *b : m_buses) {
+        if (b->isOpen() && b->submit(controlwordBatch(b->config(), ds402::control::Shutdown), m_token))
+            ++pending;
+    }
+    while (pending > 0 && anyBusy() && deadline.isActive())
+        loop.processEvents(QEventLoop::WaitForMoreEvents, 5);
+    for (DriveBus *b : m_buses)
+        b->close();
+    if (m_state != MotionState::Disconnected)
+        setState(MotionState::Disconnected, QStringLiteral("drives stopped and disabled"));
+}
+
+void MotionController::referenceAt(const Pose &knownPose)
+{
+    const bool idle = m_state == MotionState::Connected || m_state == MotionState::Enabled;
+    if (!idle || m_buses.isEmpty()) {
+        emit faultRaised(QStringLiteral("referencing needs connected, idle drives (now %1)").arg(QLatin1String(motionStateName(m_state))));
+        return;
+    }
+    const kinematics::IkResult ik = m_kin.inverse(knownPose);
+    if (!ik.ok()) {
+        emit faultRaised(QStringLiteral("cannot reference at that pose: %1").arg(QString::fromStdString(ik.message())));
+        return;
+    }
+    QVector<QVector<qint64>> offsets;
+    for (int b = 0; b < int(m_buses.size()); ++b) {
+        auto drives = m_config.buses[b].drives;
+        QVector<qint64> busOffsets;
+        for (int d = 0; d < int(drives.size()); ++d) {
+            auto &drive = drives[d];
+            const DriveRuntime &rt = m_drives[b][d];
+            if (!rt.hasRaw) {
+                emit faultRaised(QStringLiteral("cannot reference: no position from %1 yet").arg(driveName(b, d)));
+                return;
+            }
+            const double theta = ik.joints[drive.joint];
+            drive.zeroOffset = rt.raw - kinco::jointAngleToIncrements(double(drive.direction) * theta, drive.gearRatio,
+                                                                     drive.encoderResolution);
+            busOffsets << qint64(drive.zeroOffset);
+        }
+        m_config.buses[b].drives = drives;
+        m_buses[b]->setDrives(drives);
+        offsets << busOffsets;
+    }
+    m_referenced = true;
+    m_q = ik.joints;
+    m_qPrev = ik.joints;
+    m_qd = ik.joints;
+    m_hold = ik.joints;
+    m_pose = knownPose;
+    m_holdPose = knownPose;
+    for (auto &c : m_controllers)
+        c.reset();
+    emit referencedOffsets(offsets);
+    setState(m_state, QStringLiteral("referenced at x %1, y %2, z %3 mm, φ %4°")
+                          .arg(knownPose.x * 1e3, 0, 'f', 1).arg(knownPose.y * 1e3, 0, 'f', 1)
+                          .arg(knownPose.z * 1e3, 0, 'f', 1).arg(knownPose.phi * 180 / M_PI, 0, 'f', 1));
+}
+
+void MotionController::acceptStoredReference()
+{
+    m_referenced = true;
+}
+
+void MotionController::enableDrives()
+{
+    if (m_state != MotionState::Connected) {
+        emit faultRaised(QStringLiteral("enable needs connected, disabled drives (now %1)").arg(QLatin1String(motionStateName(m_state))));
+        return;
+    }
+    if (!m_referenced) {
+        emit faultRaised(QStringLiteral("the joints are not referenced: reference them before enabling"));
+        return;
+    }
+    queueSequence({[](const drivebus::DriveBusConfig &b) { return enableBatch(b); },
+                   [this](int bus, const TransactionResults &r) {
+                       for (const auto &t : r)
+                           if (!t.ok())
+                               return QStringLiteral("%1: %2").arg(driveName(bus, t.drive), t.message);
+                       return QString();
+                   },
+                   [](bool, const QString &) {}});
+    queueSequence({[](const drivebus::DriveBusConfig &b) { return statusBatch(b); },
+                   [this](int bus, const TransactionResults &r) {
+                       for (int i = 0; i + 1 < int(r.size()); i += 2) {
+                           if (!r[i].ok() || !r[i + 1].ok())
+                               return QStringLiteral("%1 did not answer the status read").arg(driveName(bus, r[i].drive));
+                           const std::uint16_t sw = r[i].unit.value(0);
+                           const std::uint16_t err = r[i + 1].unit.value(0);
+                           const auto info = ds402::decodeStatusword(sw);
+                           if (info.state != ds402::State::OperationEnabled)
+                               return QStringLiteral("%1 did not enable: statusword %2 (%3), errors: %4")
+                                   .arg(driveName(bus, r[i].drive), hex4(sw), QLatin1String(ds402::stateName(info.state)), errorBits(err));
+                       }
+                       return QString();
+                   },
+                   [this](bool ok, const QString &why) {
+                       if (!ok) {
+                           raiseFault(why, false);
+                           return;
+                       }
+                       holdCurrentPosition();
+                       setState(MotionState::Enabled, QStringLiteral("drives enabled"));
+                   }});
+}
+
+void MotionController::disableDrives()
+{
+    m_trajectory.reset();
+    m_jogging = false;
+    if (m_state == MotionState::Disconnected)
+        return;
+    queueSequence({[](const drivebus::DriveBusConfig &b) { return controlwordBatch(b, ds402::control::Shutdown); },
+                   [](int, const TransactionResults &) { return QString(); },
+                   [this](bool, const QString &) {
+                       if (m_state == MotionState::Enabled || m_state == MotionState::Moving || m_state == MotionState::Stopping)
+                           setState(MotionState::Connected, QStringLiteral("drives disabled"));
+                   }});
+}
+
+void MotionController::holdCurrentPosition()
+{
+    m_hold = m_q;
+    m_qd = m_q;
+    m_holdPose = m_pose;
+    m_lastCommand.setZero();
+    for (auto &c : m_controllers)
+        c.reset();
+}
+
+// --- motion requests --------------------------------------------------------------------------
+
+void MotionController::runTrajectory(std::shared_ptr<const motion::Trajectory> trajectory)
+{
+    auto refuse = [this](const QString &why) { emit trajectoryFinished(false, why); };
+    if (!trajectory)
+        return refuse(QStringLiteral("no trajectory"));
+    if (m_state != MotionState::Enabled || m_jogging)
+        return refuse(QStringLiteral("motion needs enabled, idle drives (now %1)").arg(QLatin1String(motionStateName(m_state))));
+    const kinematics::IkResult start = m_kin.inverse(trajectory->sample(0.0).pose, &m_hold);
+    if (!start.ok())
+        return refuse(QStringLiteral("trajectory start: %1").arg(QString::fromStdString(start.message())));
+    const double gap = (start.joints - m_hold).cwiseAbs().maxCoeff();
+    if (gap > 0.02)
+        return refuse(QStringLiteral("the trajectory starts %1 rad away from the current joint position").arg(gap, 0, 'f', 3));
+    const motion::TrajectoryCheck check = motion::checkTrajectory(*trajectory, m_kin, motion::JointLimits::from(m_config.driveTrain), 0.002);
+    if (!check.ok())
+        return refuse(QStringLiteral("trajectory refused: %1").arg(QString::fromStdString(check.message())));
+    m_trajectory = std::move(trajectory);
+    m_trajectoryTime = 0.0;
+    m_timeRate = 1.0;
+    m_stopping = false;
+    m_qd = start.joints;
+    setState(MotionState::Moving, QStringLiteral("trajectory of %1 s").arg(m_trajectory->duration(), 0, 'f', 3));
+}
+
+void MotionController::jog(JogMode mode, const Eigen::Vector4d &velocity)
+{
+    if (!velocity.allFinite()) {
+        emit jogLimited(QStringLiteral("jog refused: the velocity is not a number"));
+        return;
+    }
+    if (velocity.isZero()) {
+        if (m_jogging) {
+            m_jogging = false;
+            setState(MotionState::Enabled, QStringLiteral("jog released"));
+        }
+        return;
+    }
+    if (!(m_state == MotionState::Enabled || (m_state == MotionState::Moving && m_jogging))) {
+        emit jogLimited(QStringLiteral("jog needs enabled, idle drives (now %1)").arg(QLatin1String(motionStateName(m_state))));
+        return;
+    }
+    Eigen::Vector4d v = velocity;
+    const double vmax = m_config.driveTrain.jointMaxVelocity();
+    if (mode == JogMode::Joint) {
+        v = v.cwiseMax(-vmax).cwiseMin(vmax);
+    } else {
+        const double linear = v.head<3>().norm();
+        constexpr double kMaxJogSpeed = 0.5; // [m/s] jog is for positioning, not production
+        if (linear > kMaxJogSpeed)
+            v.head<3>() *= kMaxJogSpeed / linear;
+        v[3] = std::clamp(v[3], -3.0, 3.0);
+    }
+    if (!m_jogging || m_jogMode != mode) {
+        m_jogMode = mode;
+        m_holdPose = m_kin.forward(m_hold, m_pose).pose;
+    }
+    m_jogVelocity = v;
+    m_jogDeadline = now() + m_config.jogTimeout;
+    if (!m_jogging) {
+        m_jogging = true;
+        setState(MotionState::Moving, QStringLiteral("jog"));
+    }
+}
+
+void MotionController::stop()
+{
+    if (m_jogging) {
+        m_jogging = false;
+        setState(MotionState::Enabled, QStringLiteral("jog stopped"));
+        return;
+    }
+    if (m_state == MotionState::Moving && m_trajectory) {
+        m_stopping = true;
+        setState(MotionState::Stopping, QStringLiteral("stop requested"));
+    }
+}
+
+void MotionController::quickStop(const QString &reason)
+{
+    const bool wasMoving = m_trajectory != nullptr;
+    m_trajectory.reset();
+    m_jogging = false;
+    m_command.setZero();
+    if (wasMoving)
+        emit trajectoryFinished(false, QStringLiteral("quick stop: %1").arg(reason));
+    if (m_state == MotionState::Disconnected)
+        return;
+    setState(MotionState::Stopping, QStringLiteral("quick stop: %1").arg(reason));
+    queueSequence({[](const drivebus::DriveBusConfig &b) { return controlwordBatch(b, ds402::control::QuickStop); },
+                   [](int, const TransactionResults &) { return QString(); },
+                   [this, reason](bool, const QString &) {
+                       if (m_state == MotionState::Stopping)
+                           setState(MotionState::Connected, QStringLiteral("quick stop: %1; enable the drives again").arg(reason));
+                   }});
+}
+
+void MotionController::emergencyStop(const QString &reason)
+{
+    const bool wasMoving = m_trajectory != nullptr;
+    m_trajectory.reset();
+    m_jogging = false;
+    m_command.setZero();
+    if (wasMoving)
+        emit trajectoryFinished(false, QStringLiteral("e-stop: %1").arg(reason));
+    setState(MotionState::EStop, reason);
+    emit faultRaised(QStringLiteral("e-stop: %1").arg(reason));
+    m_sequences.clear();
+    queueSequence({[](const drivebus::DriveBusConfig &b) { return emergencyBatch(b); },
+                   [](int, const TransactionResults &) { return QString(); }, [](bool, const QString &) {}});
+}
+
+void MotionController::raiseFault(const QString &message, bool emergency)
+{
+    if (emergency) {
+        emergencyStop(message);
+        return;
+    }
+    const bool wasMoving = m_trajectory != nullptr;
+    m_trajectory.reset();
+    m_jogging = false;
+    m_command.setZero();
+    if (wasMoving)
+        emit trajectoryFinished(false, message);
+    if (m_state == MotionState::Fault || m_state == MotionState::EStop)
+        return; // keep the first cause
+    setState(MotionState::Fault, message);
+    emit faultRaised(message);
+    m_sequences.clear();
+    queueSequence({[](const drivebus::DriveBusConfig &b) { return controlwordBatch(b, ds402::control::QuickStop); },
+                   [](int, const TransactionResults &) { return QString(); }, [](bool, const QString &) {}});
+}
+
+void MotionController::resetFault()
+{
+    if (m_state != MotionState::Fault && m_state != MotionState::EStop)
+        return;
+    for (auto &bus : m_drives)
+        for (auto &d : bus)
+            d.misses = 0;
+    queueSequence({[](const drivebus::DriveBusConfig &b) { return faultResetBatch(b); },
+                   [](int, const TransactionResults &) { return QString(); }, [](bool, const QString &) {}});
+    queueSequence({[](const drivebus::DriveBusConfig &b) { return statusBatch(b); },
+                   [this](int bus, const TransactionResults &r) {
+                       for (int i = 0; i + 1 < int(r.size()); i += 2) {
+                           if (!r[i].ok())
+                               return QStringLiteral("%1 does not answer").arg(driveName(bus, r[i].drive));
+                           const auto info = ds402::decodeStatusword(r[i].unit.value(0));
+                           if (info.state == ds402::State::Fault || info.state == ds402::State::FaultReactionActive)
+                               return QStringLiteral("%1 is still in fault: errors %2")
+                                   .arg(driveName(bus, r[i].drive), errorBits(r[i + 1].ok() ? r[i + 1].unit.value(0) : 0));
+                       }
+                       return QString();
+                   },
+                   [this](bool ok, const QString &why) {
+                       if (!ok) {
+                           emit faultRaised(QStringLiteral("fault reset failed: %1").arg(why));
+                           return;
+                       }
+                       holdCurrentPosition();
+                       setState(MotionState::Connected, QStringLiteral("fault reset; enable the drives again"));
+                   }});
+}
+
+void MotionController::queueSequence(Sequence sequence)
+{
+    m_sequences.push_back(std::move(sequence));
+}
+
+// --- the cycle --------------------------------------------------------------------------------
+
+void MotionController::startCycle()
+{
+    if (m_phase != Phase::Idle || !allBusesOpen())
+        return;
+    m_lastCycleStart = now();
+    m_phase = Phase::Read;
+    m_outstanding = int(m_buses.size());
+    const quint64 token = ++m_token;
+    const bool pollStatus = m_config.statusPollEvery > 0 && m_cycle % std::uint64_t(m_config.statusPollEvery) == 0;
+    m_statusRoundRobin += pollStatus ? 1 : 0;
+    for (int b = 0; b < int(m_buses.size()); ++b) {
+        const auto &cfg = m_config.buses[b];
+        const int statusDrive = pollStatus ? m_statusRoundRobin % int(cfg.drives.size()) : -1;
+        const auto batch = cyclicReadBatch(cfg, statusDrive);
+        if (!m_buses[b]->submit(batch, token)) {
+            TransactionResults failed(batch.size());
+            for (int i = 0; i < int(batch.size()); ++i) {
+                failed[i].drive = batch[i].drive;
+                failed[i].error = drivebus::TransactionError::Connection;
+                failed[i].message = QStringLiteral("bus not open");
+                failed[i].replyTimeNs = steadyNs();
+            }
+            onBatchFinished(b, token, failed);
+        }
+    }
+}
+
+void MotionController::onBatchFinished(int bus, quint64 token, const TransactionResults &results)
+{
+    if (bus < 0 || bus >= int(m_results.size()))
+        return;
+    if (m_safeStopBuses.contains(bus) && !m_buses[bus]->busy() && m_buses[bus]->isOpen()) {
+        m_safeStopBuses.removeAll(bus);
+        m_buses[bus]->submit(controlwordBatch(m_config.buses[bus], ds402::control::QuickStop), ++m_token);
+        return;
+    }
+    if (token != m_token || m_phase == Phase::Idle)
+        return;
+    m_results[bus] = results;
+    if (--m_outstanding > 0)
+        return;
+    switch (m_phase) {
+    case Phase::Read:
+        processReads();
+        startWrites();
+        break;
+    case Phase::Write: {
+        // Measure the horizon: from the position sample to the moment the new command is in the drive.
+        double sum = 0.0;
+        int n = 0;
+        for (const auto &busResults : m_results)
+            for (const auto &r : busResults)
+                if (r.ok()) {
+                    sum += double(r.replyTimeNs - m_startNs) * 1e-9;
+                    ++n;
+                }
+        if (n > 0) {
+            const double horizon = sum / n - m_sampleTime;
+            if (horizon > 0.0 && horizon < 1.0)
+                m_horizon += 0.2 * (horizon - m_horizon);
+        }
+        if (!m_sequences.empty() && allBusesOpen()) {
+            m_phase = Phase::Sequence;
+            m_outstanding = int(m_buses.size());
+            const quint64 t = ++m_token;
+            for (int b = 0; b < int(m_buses.size()); ++b) {
+                if (!m_buses[b]->submit(m_sequences.front().step(m_config.buses[b]), t))
+                    onBatchFinished(b, t, {});
+            }
+            return;
+        }
+        finishCycle();
+        break;
+    }
+    case Phase::Sequence: {
+        if (m_sequences.empty()) {
+            finishCycle();
+            break;
+        }
+        Sequence sequence = std::move(m_sequences.front());
+        m_sequences.erase(m_sequences.begin());
+        QString why;
+        for (int b = 0; b < int(m_results.size()) && why.isEmpty(); ++b)
+            why = sequence.check(b, m_results[b]);
+        sequence.done(why.isEmpty(), why);
+        finishCycle();
+        break;
+    }
+    case Phase::Idle:
+        break;
+    }
+}
+
+void MotionController::processReads()
+{
+    const double previousSample = m_sampleTime;
+    double sampleSum = 0.0;
+    int samples = 0;
+    int answered = 0, expected = 0;
+    m_cycleErrors = 0;
+    std::uint64_t crc = 0, timeouts = 0;
+    JointVector q = m_q;
+    QString missingDrive;
+    QString lastError;
+    QString driveFault;
+    bool driveAlarm = false;
+    for (int b = 0; b < int(m_results.size()); ++b) {
+        const auto &cfg = m_config.buses[b];
+        const modbus::SerialLine line{cfg.baud, cfg.bitsPerCharacter()};
+        const double replyWire = cfg.transport == drivebus::BusTransport::RtuSerial
+                                     ? std::chrono::duration<double>(modbus::frameTime(9, line)).count()
+                                     : 0.0;
+        for (const auto &r : m_results[b]) {
+            crc += std::uint64_t(r.crcErrors);
+            if (r.drive < 0 || r.drive >= int(cfg.drives.size()))
+                continue;
+            DriveRuntime &rt = m_drives[b][r.drive];
+            if (isStatusRead(r)) {
+                if (!r.ok())
+                    continue; // a lost status poll is retried on the next round
+
+                const auto info = ds402::decodeStatusword(r.unit.value(0));
+                const bool shouldRun = m_state == MotionState::Enabled || m_state == MotionState::Moving;
+                if (info.state == ds402::State::Fault || info.state == ds402::State::FaultReactionActive) {
+                    driveFault = QStringLiteral("%1 reports a fault (statusword %2)").arg(driveName(b, r.drive), hex4(r.unit.value(0)));
+                    driveAlarm = true;
+                }
+                else if (shouldRun && info.state != ds402::State::OperationEnabled)
+                    driveFault = QStringLiteral("%1 left operation enabled: %2").arg(driveName(b, r.drive), QLatin1String(ds402::stateName(info.state)));
+                continue;
+            }
+            if (!isPositionRead(r))
+                continue;
+            ++expected;
+            const auto raw = r.ok() ? drivebus::decodePositionIncrements(r.unit) : std::nullopt;
+            if (!raw) {
+                ++m_cycleErrors;
+                timeouts += r.error == drivebus::TransactionError::Timeout ? 1 : 0;
+                ++rt.misses;
+                lastError = r.message;
+                if (rt.misses >= m_config.missedCyclesLimit)
+                    missingDrive = QStringLiteral("%1 stopped answering (%2 cycles: %3)")
+                                       .arg(driveName(b, r.drive)).arg(rt.misses).arg(r.message);
+                const int joint = cfg.drives[r.drive].joint;
+                q[joint] += m_lastCommand[joint] * std::max(0.0, m_sampleTime - previousSample); // extrapolate one cycle
+                continue;
+            }
+            ++answered;
+            rt.misses = 0;
+            const std::int64_t extended = rt.hasRaw ? drivebus::unwrapCounter(*raw, rt.raw) : std::int64_t(*raw);
+            rt.raw = extended;
+            rt.hasRaw = true;
+            rt.sampleTime = double(r.replyTimeNs - m_startNs) * 1e-9 - replyWire;
+            sampleSum += rt.sampleTime;
+            ++samples;
+            const auto &drive = cfg.drives[r.drive];
+            q[drive.joint] = drivebus::jointAngleFromIncrements(drive, extended);
+        }
+    }
+    m_stats.addErrors(m_cycleErrors, crc, timeouts);
+    m_sampleTime = samples > 0 ? sampleSum / samples : now();
+    const double period = m_lastSampleTime >= 0.0 ? m_sampleTime - m_lastSampleTime : 0.0;
+    m_lastSampleTime = m_sampleTime;
+    if (period > 0.0)
+        m_stats.addPeriod(period);
+
+    // Encoder plausibility: no joint can move further in one cycle than its speed limit allows.
+    if (m_referenced && period > 0.0 && m_state != MotionState::Disconnected) {
+        const double maxStep = m_config.driveTrain.jointMaxVelocity() * period * 1.5 + 0.02;
+        for (int j = 0; j < 4; ++j) {
+            if (std::abs(q[j] - m_q[j]) > maxStep && driveFault.isEmpty())
+                driveFault = QStringLiteral("encoder jump on joint %1: %2 rad in one cycle").arg(j + 1).arg(q[j] - m_q[j], 0, 'f', 3);
+        }
+    }
+    m_qPrev = m_q;
+    m_q = q;
+    if (m_referenced) {
+        const kinematics::FkResult fk = m_kin.forward(m_q, m_pose);
+        if (fk.ok())
+            m_pose = fk.pose;
+    }
+
+    if (m_state == MotionState::Disconnected && answered == expected && expected > 0) {
+        // After a reconnect, keep the reference only if the counts still agree with the last position.
+        if (m_referenced && (m_q - m_qPrev).cwiseAbs().maxCoeff() > 0.05 && m_cycle > 0) {
+            m_referenced = false;
+            setState(MotionState::Connected, QStringLiteral("drives answer again, but the encoder counts changed while disconnected: reference again"));
+        } else {
+            setState(MotionState::Connected, QStringLiteral("all drives answer"));
+        }
+        holdCurrentPosition();
+    }
+    if (!missingDrive.isEmpty())
+        raiseFault(missingDrive, false);
+    else if (!driveFault.isEmpty())
+        raiseFault(driveFault, driveAlarm); // a drive alarm takes the e-stop path
+
+    computeCommands(period > 0.0 ? period : 0.02);
+}
+
+bool MotionController::desiredJoints(double t, JointVector &q, const JointVector &previous) const
+{
+    const kinematics::IkResult ik = m_kin.inverse(m_trajectory->sample(t).pose, &previous);
+    if (!ik.ok())
+        return false;
+    q = ik.joints;
+    return true;
+}
+
+void MotionController::advanceJog(double period)
+{
+    if (now() > m_jogDeadline) {
+        m_jogging = false;
+        m_jogVelocity.setZero();
+        setState(MotionState::Enabled, QStringLiteral("jog released (no refresh within %1 s)").arg(m_config.jogTimeout));
+        return;
+    }
+    if (m_jogMode == JogMode::Joint) {
+        JointVector next = m_hold + m_jogVelocity * period;
+        for (int j = 0; j < 4; ++j) {
+            const double margin = m_limiter.softLimitMargin(j, next[j]);
+            if (margin < 0.005 && m_limiter.softLimitMargin(j, next[j]) < m_limiter.softLimitMargin(j, m_hold[j])) {
+                next[j] = m_hold[j];
+                m_jogVelocity[j] = 0.0;
+                emit jogLimited(QStringLiteral("joint %1 at its soft limit").arg(j + 1));
+            }
+        }
+        const kinematics::FkResult fk = m_kin.forward(next, m_holdPose);
+        if (fk.ok()) {
+            m_hold = next;
+            m_holdPose = fk.pose;
+        }
+        return;
+    }
+    Pose next = Pose::fromVector(m_holdPose.vector() + m_jogVelocity * period);
+    const bool inside = m_envelope.contains(next);
+    const kinematics::IkResult ik = m_kin.inverseChecked(next, &m_hold);
+    if (!inside || !ik.ok()) {
+        m_jogVelocity.setZero();
+        emit jogLimited(inside ? QStringLiteral("jog stopped: %1").arg(QString::fromStdString(ik.message()))
+                               : QStringLiteral("jog stopped at the workspace limit"));
+        return;
+    }
+    m_holdPose = next;
+    m_hold = ik.joints;
+}
+
+void MotionController::computeCommands(double period)
+{
+    Eigen::Vector4d u = Eigen::Vector4d::Zero();
+    const bool servo = m_state == MotionState::Enabled || m_state == MotionState::Moving
+                       || (m_state == MotionState::Stopping && m_trajectory);
+    if (servo && m_referenced) {
+        JointVector qd = m_hold, qdNext = m_hold, qdAfter = m_hold;
+        const double horizon = std::clamp(m_horizon, 0.0, 2.0 * period);
+        if (m_trajectory) {
+            if (m_stopping) {
+                m_timeRate = std::max(0.0, m_timeRate - period / std::max(m_config.stopDuration, 1e-3));
+            }
+            m_trajectoryTime += m_timeRate * period;
+            const double t = m_trajectoryTime;
+            const JointVector prev = m_qd;
+            const bool ok = desiredJoints(t, qd, prev) && desiredJoints(t + m_timeRate * horizon, qdNext, qd)
+                            && desiredJoints(t + m_timeRate * (horizon + period), qdAfter, qdNext);
+            if (!ok) {
+                raiseFault(QStringLiteral("the trajectory left the workspace at t = %1 s").arg(t, 0, 'f', 3), false);
+                return;
+            }
+            const bool finished = t >= m_trajectory->duration();
+            const bool halted = m_stopping && m_timeRate <= 0.0;
+            if (finished || halted) {
+                m_hold = qd;
+                m_holdPose = m_trajectory->sample(std::min(t, m_trajectory->duration())).pose;
+                m_trajectory.reset();
+                m_stopping = false;
+                setState(MotionState::Enabled, finished ? QStringLiteral("trajectory done") : QStringLiteral("stopped"));
+                emit trajectoryFinished(finished, finished ? QString() : QStringLiteral("stopped before the end"));
+                qdNext = qdAfter = qd;
+            }
+        } else if (m_jogging) {
+            advanceJog(period);
+            qd = m_hold;
+            Eigen::Vector4d jointRate = m_jogVelocity;
+            if (m_jogMode == JogMode::Cartesian) {
+                const kinematics::JacobianResult j = m_kin.jacobian(m_holdPose, m_hold);
+                jointRate = j.ok ? Eigen::Vector4d(j.J * m_jogVelocity) : Eigen::Vector4d::Zero();
+            }
+            qdNext = m_hold + jointRate * horizon;
+            qdAfter = m_hold + jointRate * (horizon + period);
+        }
+        m_qd = qd;
+        for (int j = 0; j < 4; ++j) {
+            u[j] = m_controllers[std::size_t(j)].update({qd[j], qdNext[j], qdAfter[j], m_q[j], period, horizon});
+        }
+        const double followingError = (qd - m_q).cwiseAbs().maxCoeff();
+        if (m_config.followingErrorLimit > 0.0 && followingError > m_config.followingErrorLimit) {
+            int joint = 0;
+            (qd - m_q).cwiseAbs().maxCoeff(&joint);
+            raiseFault(QStringLiteral("following error on joint %1: %2 rad (limit %3 rad)")
+                           .arg(joint + 1).arg(qd[joint] - m_q[joint], 0, 'f', 4).arg(m_config.followingErrorLimit, 0, 'f', 3),
+                       false);
+            u.setZero();
+        }
+        m_limiter.enforce(m_q, m_lastCommand, u, period);
+    }
+    if (!(m_state == MotionState::Enabled || m_state == MotionState::Moving || m_state == MotionState::Stopping))
+        u.setZero();
+    m_command = u;
+}
+
+void MotionController::startWrites()
+{
+    if (!allBusesOpen()) {
+        m_phase = Phase::Idle;
+        return;
+    }
+    m_phase = Phase::Write;
+    m_outstanding = int(m_buses.size());
+    const quint64 token = ++m_token;
+    for (int b = 0; b < int(m_buses.size()); ++b) {
+        if (!m_buses[b]->submit(cyclicWriteBatch(m_config.buses[b], m_command), token))
+            onBatchFinished(b, token, {});
+    }
+}
+
+void MotionController::finishCycle()
+{
+    m_lastCommand = m_command;
+    if (m_telemetry) {
+        TelemetrySample s;
+        s.cycle = m_cycle;
+        s.time = m_sampleTime;
+        s.period = m_stats.compute().cycles > 0 ? m_sampleTime - m_lastCycleStart : 0.0;
+        s.state = std::int32_t(m_state);
+        const Pose dp = m_kin.forward(m_qd, m_pose).pose;
+        for (int j = 0; j < 4; ++j) {
+            s.desired[std::size_t(j)] = m_qd[j];
+            s.measured[std::size_t(j)] = m_q[j];
+            s.command[std::size_t(j)] = m_command[j];
+        }
+        s.desiredPose = {dp.x, dp.y, dp.z, dp.phi};
+        s.measuredPose = {m_pose.x, m_pose.y, m_pose.z, m_pose.phi};
+        s.commErrors = m_cycleErrors;
+        m_telemetry->push(s);
+    }
+    ++m_cycle;
+    if (m_cycle % 25 == 0)
+        emit statisticsUpdated(m_stats.compute());
+    m_phase = Phase::Idle;
+    if (!allBusesOpen())
+        return;
+    const double wait = m_config.minCyclePeriod - (now() - m_lastCycleStart);
+    m_cycleTimer.start(wait > 0.0 ? int(std::ceil(wait * 1000.0)) : 0);
+}
+
+void MotionController::onBusLost(int bus, const QString &reason)
+{
+    const QString message = QStringLiteral("%1 lost: %2").arg(m_config.buses.value(bus).name, reason.isEmpty() ? QStringLiteral("port closed") : reason);
+    qCWarning(lcMotion) << message;
+    raiseFault(message, false);
+    m_phase = Phase::Idle;
+    ++m_token;
+    m_sequences.clear();
+    m_buses[bus]->close();
+    for (int b = 0; b < int(m_buses.size()); ++b) {
+        // The drives that can still hear us get zero speed and a quick stop, now or when their bus
+        // finishes the batch in flight.
+        if (m_buses[b]->isOpen() && !m_buses[b]->submit(controlwordBatch(m_config.buses[b], ds402::control::QuickStop), m_token))
+            m_safeStopBuses << b;
+    }
+    setState(MotionState::Disconnected, message + QStringLiteral("; reconnecting"));
+    m_reconnectTimer.start();
+}
+
+} // namespace deltapick::control

@@ -1,0 +1,52 @@
+#include "core/control/motion_thread.h"
+
+#include <QEventLoop>
+#include <QTimer>
+
+namespace deltapick::control {
+
+MotionThread::MotionThread(const MotionConfig &config, QObject *parent)
+    : QObject(parent)
+    , m_config(config)
+    , m_telemetry(std::make_shared<TelemetryBuffer>())
+{
+    m_thread.setObjectName(QStringLiteral("motion"));
+    connect(&m_thread, &QThread::started, &m_thread, [this] {
+        // Created here, so it and its buses and timers live in the worker thread.
+        m_controller = new MotionController(m_config, m_telemetry);
+        emit controllerReady(m_controller);
+    }, Qt::DirectConnection);
+}
+
+MotionThread::~MotionThread()
+{
+    stop();
+}
+
+void MotionThread::start()
+{
+    if (m_thread.isRunning())
+        return;
+    m_thread.start(QThread::TimeCriticalPriority);
+    // Wait until the controller exists so callers can invoke() at once.
+    while (!m_controller && m_thread.isRunning())
+        QThread::msleep(1);
+}
+
+void MotionThread::stop(int timeoutMs)
+{
+    if (!m_thread.isRunning())
+        return;
+    MotionController *c = m_controller;
+    if (c) {
+        QMetaObject::invokeMethod(c, [c, timeoutMs] {
+            c->shutdown(std::max(100, timeoutMs / 2));
+            delete c;
+        }, Qt::BlockingQueuedConnection);
+    }
+    m_controller = nullptr;
+    m_thread.quit();
+    m_thread.wait(QDeadlineTimer(timeoutMs));
+}
+
+} // namespace deltapick::control

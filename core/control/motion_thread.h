@@ -1,0 +1,53 @@
+#pragma once
+/// Runs a MotionController in its own QThread and gives other threads (the GUI, the cell) a
+/// thread-safe way to talk to it: every call is queued into the controller's thread, every signal
+/// arrives queued in the caller's. The controller is created in QThread::started and destroyed in
+/// the worker thread before it ends (drives at zero and disabled); stop() is bounded, never
+/// QThread::terminate().
+
+#include "core/control/motion_controller.h"
+
+#include <QThread>
+
+#include <memory>
+
+namespace deltapick::control {
+
+class MotionThread : public QObject
+{
+    Q_OBJECT
+
+public:
+    explicit MotionThread(const MotionConfig &config, QObject *parent = nullptr);
+    ~MotionThread() override;
+
+    /// Starts the worker thread (real-time priority is requested where the system allows it).
+    void start();
+    /// Zero speed, disable, close, join; waits at most timeoutMs.
+    void stop(int timeoutMs = 2000);
+
+    [[nodiscard]] std::shared_ptr<TelemetryBuffer> telemetry() const { return m_telemetry; }
+    /// The controller object: connect to its signals (queued); call it only through invoke().
+    [[nodiscard]] MotionController *controller() const { return m_controller; }
+
+    /// Queues `fn(controller)` into the controller's thread.
+    template<typename Fn>
+    void invoke(Fn &&fn)
+    {
+        if (m_controller)
+            QMetaObject::invokeMethod(m_controller, [c = m_controller, f = std::forward<Fn>(fn)]() mutable { f(*c); },
+                                      Qt::QueuedConnection);
+    }
+
+signals:
+    /// Emitted (in the worker thread) once the controller exists; connect to it before start().
+    void controllerReady(deltapick::control::MotionController *controller);
+
+private:
+    MotionConfig m_config;
+    std::shared_ptr<TelemetryBuffer> m_telemetry;
+    QThread m_thread;
+    MotionController *m_controller = nullptr;
+};
+
+} // namespace deltapick::control

@@ -1,0 +1,71 @@
+#pragma once
+/// Shared value types of the motion controller: its states, its configuration snapshot, the
+/// per-cycle telemetry sample and the bus statistics.
+
+#include "core/control/joint_controller.h"
+#include "core/control/joint_limiter.h"
+#include "core/drivebus/bus_config.h"
+#include "core/kinematics/geometry.h"
+#include "core/motion/limits.h"
+
+#include <QVector>
+
+#include <array>
+#include <cstdint>
+
+namespace deltapick::control {
+
+/// disconnected → connected (drives readable, motion forbidden) → enabled (referenced, idle) →
+/// moving → stopping → enabled; fault and e-stop from anywhere (both need resetFault()).
+enum class MotionState { Disconnected, Connected, Enabled, Moving, Stopping, Fault, EStop };
+
+[[nodiscard]] const char *motionStateName(MotionState state);
+
+/// An immutable snapshot of everything the control worker needs; the worker never reads settings
+/// while it runs.
+struct MotionConfig
+{
+    kinematics::DeltaGeometry geometry;
+    motion::DriveTrain driveTrain;
+    ControllerGains gains;
+    QVector<drivebus::DriveBusConfig> buses;
+    double followingErrorLimit = 0.10; ///< |q_d − q| that stops the robot [rad]; 0 = not checked
+    int missedCyclesLimit = 2;         ///< consecutive failed transactions of one drive that fault it
+    int statusPollEvery = 4;           ///< read one drive's statusword every N cycles (round robin)
+    double stopDuration = 0.25;        ///< path-preserving stop: time to bring the path speed to 0 [s]
+    double minCyclePeriod = 0.0;       ///< wait at least this long between cycle starts [s]; 0 = bus-synchronous
+    double jogTimeout = 0.25;          ///< hold-to-jog: a jog command not refreshed for this long stops [s]
+
+    [[nodiscard]] JointLimiterConfig limiterConfig() const;
+};
+
+/// One control cycle, as the telemetry ring stores it (trivially copyable).
+struct TelemetrySample
+{
+    std::uint64_t cycle = 0;
+    double time = 0.0;     ///< sample time of the measurement, seconds since the controller started
+    double period = 0.0;   ///< measured cycle period [s]
+    std::int32_t state = 0;
+    std::array<double, 4> desired{};  ///< q_d [rad]
+    std::array<double, 4> measured{}; ///< q [rad]
+    std::array<double, 4> command{};  ///< velocity command after the limiter [rad/s]
+    std::array<double, 4> desiredPose{};  ///< x, y, z [m], φ [rad] of the set-point
+    std::array<double, 4> measuredPose{}; ///< FK of q
+    std::uint32_t commErrors = 0; ///< failed transactions in this cycle
+};
+
+/// Cycle period statistics over a sliding window.
+struct CycleStatistics
+{
+    std::uint64_t cycles = 0;
+    double meanPeriod = 0.0;   ///< [s]
+    double medianPeriod = 0.0; ///< [s]
+    double p99Period = 0.0;    ///< [s]
+    double maxPeriod = 0.0;    ///< [s]
+    double p99Jitter = 0.0;    ///< p99 |T_k − median| [s]
+    std::uint64_t commErrors = 0;
+    std::uint64_t crcErrors = 0;
+    std::uint64_t timeouts = 0;
+};
+
+} // namespace deltapick::control

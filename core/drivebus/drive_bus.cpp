@@ -1,0 +1,224 @@
+#include "core/drivebus/drive_bus.h"
+
+#include <QLoggingCategory>
+#include <QModbusRtuSerialClient>
+#include <QModbusTcpClient>
+#include <QSerialPort>
+#include <QVariant>
+
+#include <chrono>
+
+Q_LOGGING_CATEGORY(lcDriveBus, "deltapick.drivebus")
+
+namespace deltapick::drivebus {
+
+const char *transactionErrorName(TransactionError error)
+{
+    switch (error) {
+    case TransactionError::None: return "ok";
+    case TransactionError::Timeout: return "no answer";
+    case TransactionError::Exception: return "exception";
+    case TransactionError::Protocol: return "protocol error";
+    case TransactionError::Connection: return "connection lost";
+    case TransactionError::Other: return "error";
+    }
+    return "error";
+}
+
+namespace {
+
+std::int64_t nowNs()
+{
+    return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+QSerialPort::Parity parityOf(char p)
+{
+    switch (p) {
+    case 'E': return QSerialPort::EvenParity;
+    case 'O': return QSerialPort::OddParity;
+    default: return QSerialPort::NoParity;
+    }
+}
+
+} // namespace
+
+DriveBus::DriveBus(const DriveBusConfig &config, QObject *parent)
+    : QObject(parent)
+    , m_config(config)
+{
+}
+
+DriveBus::~DriveBus()
+{
+    close();
+}
+
+bool DriveBus::open()
+{
+    close();
+    if (m_config.transport == BusTransport::RtuSerial) {
+        auto *client = new QModbusRtuSerialClient(this);
+        client->setConnectionParameter(QModbusDevice::SerialPortNameParameter, m_config.portName);
+        client->setConnectionParameter(QModbusDevice::SerialBaudRateParameter, m_config.baud);
+        client->setConnectionParameter(QModbusDevice::SerialParityParameter, parityOf(m_config.parity));
+        client->setConnectionParameter(QModbusDevice::SerialDataBitsParameter, m_config.dataBits);
+        client->setConnectionParameter(QModbusDevice::SerialStopBitsParameter, m_config.stopBits);
+        m_client = client;
+    } else {
+        auto *client = new QModbusTcpClient(this);
+        client->setConnectionParameter(QModbusDevice::NetworkAddressParameter, m_config.host);
+        client->setConnectionParameter(QModbusDevice::NetworkPortParameter, m_config.tcpPort);
+        m_client = client;
+    }
+    m_client->setTimeout(m_config.timeoutMs);
+    m_client->setNumberOfRetries(m_config.retries);
+    connect(m_client, &QModbusDevice::stateChanged, this, [this](QModbusDevice::State state) {
+        if (state == QModbusDevice::ConnectedState) {
+            m_wasConnected = true;
+            emit connected();
+        } else if (state == QModbusDevice::UnconnectedState && m_wasConnected) {
+            m_wasConnected = false;
+            emit connectionLost(m_client ? m_client->errorString() : QString());
+        }
+    });
+    connect(m_client, &QModbusDevice::errorOccurred, this, [this](QModbusDevice::Error error) {
+        if (error == QModbusDevice::ConnectionError && m_client) {
+            qCWarning(lcDriveBus) << m_config.name << "connection error:" << m_client->errorString();
+            // The serial port reports a pulled cable as a connection error; close so that the state
+            // change tells the controller and a later open() can retry.
+            if (m_client->state() == QModbusDevice::ConnectedState)
+                m_client->disconnectDevice();
+        }
+    });
+    if (!m_client->connectDevice()) {
+        m_lastError = QStringLiteral("%1: cannot open %2: %3")
+                          .arg(m_config.name,
+                               m_config.transport == BusTransport::RtuSerial
+                                   ? m_config.portName
+                                   : QStringLiteral("%1:%2").arg(m_config.host).arg(m_config.tcpPort),
+                               m_client->errorString());
+        m_client->deleteLater();
+        m_client = nullptr;
+        return false;
+    }
+    m_lastError.clear();
+    return true;
+}
+
+void DriveBus::close()
+{
+    if (!m_client)
+        return;
+    m_wasConnected = false;
+    ++m_generation;
+    m_pending = 0;
+    QModbusClient *client = m_client;
+    m_client = nullptr;
+    client->disconnect(this);
+    client->disconnectDevice();
+    client->deleteLater();
+    // Outstanding replies of the old client finish as errors through their own connections.
+}
+
+bool DriveBus::isOpen() const
+{
+    return m_client && m_client->state() == QModbusDevice::ConnectedState;
+}
+
+bool DriveBus::submit(const TransactionBatch &batch, quint64 token)
+{
+    if (m_pending > 0 || !isOpen())
+        return false;
+    m_token = token;
+    m_results = TransactionResults(batch.size());
+    m_pending = int(batch.size());
+    if (batch.isEmpty()) {
+        emit batchFinished(token, m_results);
+        return true;
+    }
+    for (qsizetype i = 0; i < batch.size(); ++i) {
+        const Transaction &t = batch[i];
+        const int index = int(i);
+        TransactionResult &r = m_results[i];
+        r.drive = t.drive;
+        r.kind = t.kind;
+        r.requestAddress = t.unit.startAddress();
+        const int server = m_config.drives.value(t.drive).slaveId;
+        QModbusReply *reply = t.kind == Transaction::Kind::Read ? m_client->sendReadRequest(t.unit, server)
+                                                                : m_client->sendWriteRequest(t.unit, server);
+        if (!reply) {
+            TransactionResult failed = r;
+            failed.error = TransactionError::Connection;
+            failed.message = m_client->errorString();
+            failed.replyTimeNs = nowNs();
+            finishOne(index, failed);
+            continue;
+        }
+        const quint64 generation = m_generation;
+        if (reply->isFinished()) { // broadcast
+            handleReply(reply, index, generation);
+            continue;
+        }
+        connect(reply, &QModbusReply::finished, this, [this, reply, index, generation] { handleReply(reply, index, generation); });
+    }
+    return true;
+}
+
+void DriveBus::handleReply(QModbusReply *reply, int index, quint64 generation)
+{
+    if (generation != m_generation) {
+        reply->deleteLater();
+        return;
+    }
+    TransactionResult r = m_results.value(index);
+    r.replyTimeNs = nowNs();
+    for (const auto e : reply->intermediateErrors()) {
+        if (e == QModbusDevice::ResponseCrcError)
+            ++r.crcErrors;
+        else
+            ++r.mismatches;
+    }
+    switch (reply->error()) {
+    case QModbusDevice::NoError:
+        r.error = TransactionError::None;
+        r.unit = reply->result();
+        break;
+    case QModbusDevice::ProtocolError:
+        r.error = TransactionError::Exception;
+        r.exceptionCode = int(reply->rawResult().exceptionCode());
+        r.message = QStringLiteral("Modbus exception 0x%1: %2").arg(r.exceptionCode, 2, 16, QLatin1Char('0')).arg(reply->errorString());
+        break;
+    case QModbusDevice::TimeoutError:
+        r.error = TransactionError::Timeout;
+        r.message = r.mismatches > 0 ? QStringLiteral("no matching answer (the drive may have sent a non-standard exception)")
+                                     : QStringLiteral("no answer within %1 ms").arg(m_config.timeoutMs);
+        break;
+    case QModbusDevice::InvalidResponseError:
+        r.error = TransactionError::Protocol;
+        r.message = reply->errorString();
+        break;
+    case QModbusDevice::ConnectionError:
+    case QModbusDevice::ReplyAbortedError:
+        r.error = TransactionError::Connection;
+        r.message = reply->errorString();
+        break;
+    default:
+        r.error = TransactionError::Other;
+        r.message = reply->errorString();
+        break;
+    }
+    reply->deleteLater();
+    finishOne(index, r);
+}
+
+void DriveBus::finishOne(int index, TransactionResult result)
+{
+    if (index < 0 || index >= m_results.size() || m_pending <= 0)
+        return;
+    m_results[index] = std::move(result);
+    if (--m_pending == 0)
+        emit batchFinished(m_token, m_results);
+}
+
+} // namespace deltapick::drivebus
