@@ -83,7 +83,7 @@ private:
         std::atomic_thread_fence(std::memory_order_acquire);
         if (slot.sequence.load(std::memory_order_relaxed) != before)
             return false;
-        std::memcpy(&out, words.data(), sizeof(T));
+        std::memcpy(static_cast<void *>(&out), words.data(), sizeof(T)); // T is trivially copyable
         return true;
     }
 

@@ -1,0 +1,6 @@
+# deltapick_rig: the assembled virtual cell (drives + buses + mechanism + conveyor/parts/suction).
+deltapick_add_core_library(rig
+  SOURCES
+    virtual_rig.h virtual_rig.cpp
+  LINKS deltapick::rig_drive deltapick::rig_bus deltapick::rig_mechanism deltapick::rig_cell
+        deltapick::drivebus deltapick::kinematics)

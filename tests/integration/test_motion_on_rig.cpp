@@ -1,0 +1,208 @@
+// The motion controller against the virtual rig over pseudo-terminals, through the real Modbus
+// stack: enable → move → stop, and every fault path of the motion-control issue.
+#include "rig_fixture.h"
+
+#include "core/drives/kinco_registers.h"
+
+#include <QStandardPaths>
+#include <QThread>
+
+using namespace deltapick;
+using namespace deltapick::testing;
+using control::MotionState;
+
+class TestMotionOnRig : public QObject
+{
+    Q_OBJECT
+
+private slots:
+    void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
+
+    void enableMoveStop_followsTrajectory()
+    {
+        RigFixture f;
+        QVERIFY2(f.ok, qPrintable(f.error));
+        QVERIFY(f.bringUp());
+        const kinematics::Pose a = f.rig->initialPose();
+        const kinematics::Pose b{a.x + 0.08, a.y - 0.05, a.z + 0.03, 0.3};
+        QSignalSpy finished(f.controller, &control::MotionController::trajectoryFinished);
+        auto traj = f.line(a, b, 1.0);
+        QVERIFY(traj);
+        f.thread->invoke([traj](control::MotionController &c) { c.runTrajectory(traj); });
+        QVERIFY(f.waitFor(MotionState::Moving, 1000));
+        QVERIFY(QTest::qWaitFor([&] { return !finished.isEmpty(); }, 5000));
+        QCOMPARE(finished.first().at(0).toBool(), true);
+        QTest::qWait(300); // settle
+        const auto truth = f.rig->groundTruth().mechanism.pose;
+        const double err = (truth.position() - b.position()).norm();
+        qInfo("end pose error after settling: %.3f mm, %.4f rad", err * 1e3, truth.phi - b.phi);
+        QVERIFY(err < 1.0e-3);
+        QVERIFY(std::abs(truth.phi - b.phi) < 0.01);
+        const auto stats = f.controller->statistics();
+        qInfo("cycle period: median %.1f ms, p99 %.1f ms", stats.medianPeriod * 1e3, stats.p99Period * 1e3);
+        QVERIFY(stats.cycles > 10);
+    }
+
+    void unreachableOrNanTarget_isRefusedBeforeMotion()
+    {
+        RigFixture f;
+        QVERIFY2(f.ok, qPrintable(f.error));
+        QVERIFY(f.bringUp());
+        const kinematics::Pose a = f.rig->initialPose();
+        QTest::qWait(500); // let the arms settle after the brakes released
+        const kinematics::Vec3 before = f.rig->groundTruth().mechanism.pose.position();
+        QSignalSpy finished(f.controller, &control::MotionController::trajectoryFinished);
+        auto far = f.line(a, kinematics::Pose{a.x + 0.9, a.y, a.z, 0}, 1.0);
+        f.thread->invoke([far](control::MotionController &c) { c.runTrajectory(far); });
+        QVERIFY(QTest::qWaitFor([&] { return !finished.isEmpty(); }, 2000));
+        QCOMPARE(finished.first().at(0).toBool(), false);
+        const QString why = finished.first().at(1).toString();
+        QVERIFY2(why.contains(QLatin1String("unreachable")) || why.contains(QLatin1String("limit")), qPrintable(why));
+        QVERIFY(why.contains(QLatin1String("arm ")));
+        auto nan = f.line(a, kinematics::Pose{std::nan(""), a.y, a.z, 0}, 1.0);
+        finished.clear();
+        f.thread->invoke([nan](control::MotionController &c) { c.runTrajectory(nan); });
+        QVERIFY(QTest::qWaitFor([&] { return !finished.isEmpty(); }, 2000));
+        QCOMPARE(finished.first().at(0).toBool(), false);
+        QCOMPARE(f.stateNow(), MotionState::Enabled);
+        QTest::qWait(300);
+        const double moved = (f.rig->groundTruth().mechanism.pose.position() - before).norm();
+        qInfo("tool moved %.3f mm while the refused moves were handled", moved * 1e3);
+        QVERIFY(moved < 0.2e-3);
+    }
+
+    void driveStopsAnswering_allDrivesZeroWithinTwoCycles()
+    {
+        RigFixture f;
+        QVERIFY2(f.ok, qPrintable(f.error));
+        QVERIFY(f.bringUp());
+        const kinematics::Pose a = f.rig->initialPose();
+        QSignalSpy faults(f.controller, &control::MotionController::faultRaised);
+        auto traj = f.line(a, kinematics::Pose{a.x + 0.15, a.y, a.z, 0}, 1.5);
+        f.thread->invoke([traj](control::MotionController &c) { c.runTrajectory(traj); });
+        QVERIFY(f.waitFor(MotionState::Moving, 1000));
+        QTest::qWait(500);
+        const auto telemetryBefore = f.thread->telemetry()->written();
+        f.rig->setDriveSilent(2, true);
+        QVERIFY(f.waitFor(MotionState::Fault, 2000));
+        QVERIFY(!faults.isEmpty());
+        const QString msg = faults.first().at(0).toString();
+        qInfo("fault: %s", qPrintable(msg));
+        QVERIFY(msg.contains(QLatin1String("joint 3")));
+        QVERIFY(msg.contains(QLatin1String("stopped answering")));
+        // Every drive that still answers was commanded zero by the cycle that raised the fault.
+        QTest::qWait(300);
+        std::vector<control::TelemetrySample> samples;
+        f.thread->telemetry()->readSince(telemetryBefore, samples);
+        // Count from the first cycle in which the silent drive's read failed.
+        int firstMiss = -1, cyclesToZero = -1;
+        for (std::size_t i = 0; i < samples.size(); ++i) {
+            if (firstMiss < 0 && samples[i].commErrors > 0)
+                firstMiss = int(i);
+            const auto &c = samples[i].command;
+            if (firstMiss >= 0 && c[0] == 0 && c[1] == 0 && c[2] == 0 && c[3] == 0) {
+                cyclesToZero = int(i) - firstMiss + 1;
+                break;
+            }
+        }
+        qInfo("zero command in cycle %d counted from the first unanswered read", cyclesToZero);
+        QVERIFY(cyclesToZero > 0 && cyclesToZero <= 2);
+        QTest::qWait(200);
+        for (int j : {0, 1, 3})
+            QCOMPARE(f.rig->groundTruth().drives[std::size_t(j)].targetVelocity, 0);
+    }
+
+    void crcCorruption_motionContinuesAndCountersRise()
+    {
+        RigFixture f;
+        QVERIFY2(f.ok, qPrintable(f.error));
+        QVERIFY(f.bringUp());
+        f.rig->setCrcCorruption(0.01);
+        const kinematics::Pose a = f.rig->initialPose();
+        const kinematics::Pose b{a.x, a.y + 0.1, a.z, 0};
+        QSignalSpy finished(f.controller, &control::MotionController::trajectoryFinished);
+        auto traj = f.line(a, b, 2.0);
+        f.thread->invoke([traj](control::MotionController &c) { c.runTrajectory(traj); });
+        QVERIFY(QTest::qWaitFor([&] { return !finished.isEmpty(); }, 8000));
+        QVERIFY2(finished.first().at(0).toBool(), qPrintable(finished.first().at(1).toString()));
+        const auto stats = f.controller->statistics();
+        qInfo("after the move: %llu failed transactions, %llu CRC errors seen by Qt",
+              static_cast<unsigned long long>(stats.commErrors), static_cast<unsigned long long>(stats.crcErrors));
+        QVERIFY(stats.commErrors + stats.crcErrors > 0);
+        QCOMPARE(f.stateNow(), MotionState::Enabled);
+    }
+
+    void driveAlarm_takesEmergencyPath()
+    {
+        rig::VirtualRigConfig rc;
+        control::MotionConfig mc;
+        mc.statusPollEvery = 1;
+        RigFixture f(rc, mc);
+        QVERIFY2(f.ok, qPrintable(f.error));
+        QVERIFY(f.bringUp());
+        f.rig->injectDriveAlarm(1, drives::kinco::error_bit::OverCurrent);
+        QVERIFY(f.waitFor(MotionState::EStop, 3000));
+        QTest::qWait(300);
+        const auto truth = f.rig->groundTruth();
+        for (int j : {0, 2, 3})
+            QVERIFY(truth.drives[std::size_t(j)].state != drives::ds402::State::OperationEnabled);
+        // Recovery without restarting: reset, enable again.
+        f.thread->invoke([](control::MotionController &c) { c.resetFault(); });
+        QVERIFY(f.waitFor(MotionState::Connected, 3000));
+        f.thread->invoke([](control::MotionController &c) { c.enableDrives(); });
+        QVERIFY(f.waitFor(MotionState::Enabled, 3000));
+    }
+
+    void followingError_tripsWithJointNamed()
+    {
+        rig::VirtualRigConfig rc;
+        control::MotionConfig mc;
+        mc.followingErrorLimit = 0.002; // tight: a fast move cannot stay inside it
+        mc.gains.law = control::ControlLaw::P;
+        mc.gains.kp = 2.0;
+        RigFixture f(rc, mc);
+        QVERIFY2(f.ok, qPrintable(f.error));
+        QVERIFY(f.bringUp());
+        QSignalSpy faults(f.controller, &control::MotionController::faultRaised);
+        const kinematics::Pose a = f.rig->initialPose();
+        auto traj = f.line(a, kinematics::Pose{a.x + 0.2, a.y, a.z, 0}, 0.6);
+        f.thread->invoke([traj](control::MotionController &c) { c.runTrajectory(traj); });
+        QVERIFY(f.waitFor(MotionState::Fault, 3000));
+        QVERIFY(faults.first().at(0).toString().startsWith(QLatin1String("following error on joint ")));
+    }
+
+    void busUnplugged_reconnectsWithoutRestart()
+    {
+        RigFixture f;
+        QVERIFY2(f.ok, qPrintable(f.error));
+        QVERIFY(f.bringUp());
+        f.rig->hangUpBus(0);
+        QVERIFY(f.waitFor(MotionState::Disconnected, 3000));
+        f.rig->reopenBus(0);
+        QVERIFY(f.waitFor(MotionState::Connected, 5000));
+        f.thread->invoke([](control::MotionController &c) { c.enableDrives(); });
+        QVERIFY(f.waitFor(MotionState::Enabled, 3000));
+    }
+
+    void blockedGuiThread_doesNotStopTheControlLoop()
+    {
+        RigFixture f;
+        QVERIFY2(f.ok, qPrintable(f.error));
+        QVERIFY(f.bringUp());
+        const auto before = f.thread->telemetry()->written();
+        QThread::msleep(1000); // this test's thread plays the GUI: blocked for a second
+        const auto after = f.thread->telemetry()->written();
+        std::vector<control::TelemetrySample> s;
+        f.thread->telemetry()->readSince(before, s);
+        double worst = 0;
+        for (std::size_t i = 1; i < s.size(); ++i)
+            worst = std::max(worst, s[i].time - s[i - 1].time);
+        qInfo("%llu cycles while the test thread was blocked; worst gap %.1f ms",
+              static_cast<unsigned long long>(after - before), worst * 1e3);
+        QVERIFY(after - before > 10);
+        QVERIFY(worst < 0.2);
+    }
+};
+
+QTEST_GUILESS_MAIN(TestMotionOnRig)
+#include "test_motion_on_rig.moc"
