@@ -1,0 +1,111 @@
+// The paced thread runner: the mechanism stepped in its own thread, paced or free-running.
+#include "core/rig/mechanism/mechanism_sim.h"
+#include "core/rig/mechanism/paced_runner.h"
+
+#include <QTest>
+
+#include <chrono>
+#include <cmath>
+#include <mutex>
+#include <thread>
+
+using namespace deltapick;
+using namespace std::chrono_literals;
+
+class TestPacedRunner : public QObject
+{
+    Q_OBJECT
+
+private slots:
+    void mechanism_isSteppedInTheRunnersOwnThread()
+    {
+        const kinematics::DeltaKinematics kin;
+        rig::MechanismSim sim(kin);
+        std::mutex lock;
+        rig::MechanismState snapshot;
+        rig::PacedRunner runner(rig::PacedRunnerOptions{1e-3, 1.0, true, 10});
+        const std::thread::id testThread = std::this_thread::get_id();
+        std::atomic<bool> ranElsewhere{false};
+        QVERIFY(runner.start([&] {
+            ranElsewhere = std::this_thread::get_id() != testThread;
+            std::lock_guard guard(lock);
+            sim.setMotorTorques(rig::JointTorque::Constant(-0.14));
+            const bool ok = sim.step();
+            snapshot = sim.groundTruth();
+            return ok && snapshot.steps < 500;
+        }));
+        QVERIFY(!runner.start([] { return true; })); // already running
+        const auto t0 = std::chrono::steady_clock::now();
+        while (runner.running() && std::chrono::steady_clock::now() - t0 < 60s) // generous for sanitiser builds
+            std::this_thread::sleep_for(5ms);
+        runner.stop();
+        QVERIFY(ranElsewhere.load());
+        std::lock_guard guard(lock);
+        QCOMPARE(snapshot.steps, std::uint64_t(500));
+        QCOMPARE(runner.steps(), std::uint64_t(500));
+        QVERIFY(std::abs(snapshot.time - 0.5) < 1e-12);
+        qInfo("mechanism free-running in its thread: %.1f× real time", runner.achievedRealTimeFactor());
+    }
+
+    void freeRunning_doesNotWaitForTheClock()
+    {
+        // 5000 trivial steps of 1 ms: paced they would take 5 s.
+        rig::PacedRunner runner(rig::PacedRunnerOptions{1e-3, 1.0, true, 10});
+        std::atomic<int> calls{0};
+        const auto t0 = std::chrono::steady_clock::now();
+        QVERIFY(runner.start([&] { return ++calls < 5000; }));
+        while (runner.running() && std::chrono::steady_clock::now() - t0 < 10s)
+            std::this_thread::sleep_for(1ms);
+        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        runner.stop();
+        QCOMPARE(calls.load(), 5000);
+        QVERIFY2(wall < 1.0, qPrintable(QStringLiteral("took %1 s").arg(wall)));
+        QVERIFY(runner.achievedRealTimeFactor() > 5.0);
+    }
+
+    void paced_neverRunsAheadOfItsSchedule_data()
+    {
+        QTest::addColumn<double>("realTimeFactor");
+        QTest::newRow("1×") << 1.0;
+        QTest::newRow("4×") << 4.0;
+    }
+    void paced_neverRunsAheadOfItsSchedule()
+    {
+        QFETCH(double, realTimeFactor);
+        rig::PacedRunner runner(rig::PacedRunnerOptions{1e-3, realTimeFactor, false, 10});
+        std::atomic<int> calls{0};
+        const auto t0 = std::chrono::steady_clock::now();
+        QVERIFY(runner.start([&] {
+            ++calls;
+            return true;
+        }));
+        std::this_thread::sleep_for(200ms);
+        runner.stop();
+        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        const double expected = wall * realTimeFactor / 1e-3;
+        qInfo("paced %.0f×: %d steps in %.3f s (schedule allows %.0f), %llu overruns, achieved %.2f×", realTimeFactor,
+              calls.load(), wall, expected, static_cast<unsigned long long>(runner.overruns()),
+              runner.achievedRealTimeFactor());
+        // Upper bound is exact (absolute deadlines); the lower bound leaves room for a loaded host.
+        QVERIFY(calls.load() <= int(expected) + 2);
+        QVERIFY(calls.load() >= int(0.3 * expected));
+        QVERIFY(!runner.running());
+    }
+
+    void stepReturningFalse_endsTheRun()
+    {
+        rig::PacedRunner runner(rig::PacedRunnerOptions{1e-3, 1.0, true, 10});
+        QVERIFY(runner.start([] { return false; }));
+        const auto t0 = std::chrono::steady_clock::now();
+        while (runner.running() && std::chrono::steady_clock::now() - t0 < 2s)
+            std::this_thread::sleep_for(1ms);
+        QVERIFY(!runner.running());
+        QCOMPARE(runner.steps(), std::uint64_t(1));
+        runner.stop();
+        QVERIFY(runner.start([] { return false; })); // restartable after stop()
+        runner.stop();
+    }
+};
+
+QTEST_APPLESS_MAIN(TestPacedRunner)
+#include "test_paced_runner.moc"
