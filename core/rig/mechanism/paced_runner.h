@@ -1,0 +1,64 @@
+#pragma once
+/// Runs a step function in its own thread, either paced against the monotonic clock at a real-time
+/// factor or free-running (as fast as it goes, for benchmarks).
+///
+/// Paced: step k is released at t0 + k · period / realTimeFactor (absolute deadlines with
+/// clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME), so sleeping errors do not accumulate). It never runs
+/// ahead of its schedule; when it falls more than maxCatchUpSteps behind (a loaded host) it counts an
+/// overrun and restarts the schedule from now instead of bursting through the backlog.
+/// Stopping is bounded by one step plus one period / realTimeFactor.
+///
+/// The runner knows nothing about what it steps: the step function owns any locking needed by the
+/// threads that read its state.
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <thread>
+
+namespace deltapick::rig {
+
+struct PacedRunnerOptions
+{
+    double period = 1.0e-3;     ///< simulated time per step [s]
+    double realTimeFactor = 1.0; ///< simulated seconds per wall second (> 0)
+    bool freeRunning = false;    ///< ignore the clock: step as fast as possible
+    int maxCatchUpSteps = 10;    ///< steps behind schedule tolerated before an overrun resets it
+};
+
+class PacedRunner
+{
+public:
+    /// Called once per step on the runner's thread; return false to end the run.
+    using StepFunction = std::function<bool()>;
+
+    explicit PacedRunner(const PacedRunnerOptions &options = {});
+    ~PacedRunner();
+    PacedRunner(const PacedRunner &) = delete;
+    PacedRunner &operator=(const PacedRunner &) = delete;
+
+    /// Starts the thread. False (and nothing happens) if it is already running or `step` is empty.
+    bool start(StepFunction step);
+    /// Asks the thread to end and joins it. Safe to call when not running.
+    void stop();
+
+    [[nodiscard]] bool running() const { return m_running.load(); }
+    [[nodiscard]] std::uint64_t steps() const { return m_steps.load(); }
+    [[nodiscard]] std::uint64_t overruns() const { return m_overruns.load(); }
+    /// Simulated time / wall time of the last (or current) run; 0 before the first step.
+    [[nodiscard]] double achievedRealTimeFactor() const { return m_achievedFactor.load(); }
+    [[nodiscard]] const PacedRunnerOptions &options() const { return m_options; }
+
+private:
+    void run(StepFunction step);
+
+    PacedRunnerOptions m_options;
+    std::thread m_thread;
+    std::atomic<bool> m_stop{false};
+    std::atomic<bool> m_running{false};
+    std::atomic<std::uint64_t> m_steps{0};
+    std::atomic<std::uint64_t> m_overruns{0};
+    std::atomic<double> m_achievedFactor{0.0};
+};
+
+} // namespace deltapick::rig
