@@ -1,0 +1,74 @@
+/// deltapick: the operator application. Parses the command line, loads the configuration and shows
+/// the main window; see `deltapick --help` and docs/explorer.md.
+
+#include "core/config/app_config.h"
+#include "ui/main_window/command_line.h"
+#include "ui/main_window/main_window.h"
+#include "ui/main_window/startup_config.h"
+#include "ui/version.h"
+
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QIcon>
+
+#include <cstdio>
+#include <memory>
+
+namespace {
+
+/// --help and --version must work without a display, so they get a QCoreApplication (the pattern of
+/// the QApplication documentation); everything else needs the GUI.
+std::unique_ptr<QCoreApplication> createApplication(int &argc, char **argv)
+{
+    QStringList arguments;
+    for (int i = 0; i < argc; ++i)
+        arguments << QString::fromLocal8Bit(argv[i]);
+    if (!deltapick::ui::CommandLine::needsGui(arguments))
+        return std::make_unique<QCoreApplication>(argc, argv);
+    // A screenshot needs no screen: render offscreen unless the caller chose a platform.
+    if (arguments.contains(QStringLiteral("--screenshot")) && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
+        qputenv("QT_QPA_PLATFORM", "offscreen");
+    return std::make_unique<QApplication>(argc, argv);
+}
+
+} // namespace
+
+int main(int argc, char **argv)
+{
+    QCoreApplication::setOrganizationName(QStringLiteral("DeltaPick"));
+    QCoreApplication::setApplicationName(QStringLiteral("deltapick"));
+    QCoreApplication::setApplicationVersion(QString::fromLatin1(deltapick::kVersion));
+    const std::unique_ptr<QCoreApplication> app = createApplication(argc, argv);
+
+    QCommandLineParser parser;
+    deltapick::ui::CommandLine::setUp(parser);
+    parser.process(*app); // handles --help, --version and bad options (prints, exits)
+    const auto options = deltapick::ui::CommandLine::from(parser, deltapick::config::defaultConfigPath());
+
+    if (!qobject_cast<QApplication *>(app.get()))
+        return 0; // only --help / --version come here, and process() has answered them
+    QGuiApplication::setApplicationDisplayName(QStringLiteral("DeltaPick"));
+    QGuiApplication::setWindowIcon(QIcon(QStringLiteral(":/icons/deltapick.svg")));
+
+    const auto startup = deltapick::ui::StartupConfig::load(options.configPath, options.configGiven);
+    for (const QString &e : startup.errors)
+        std::fprintf(stderr, "deltapick: %s%s\n", qPrintable(e), startup.refused ? "" : " (warning)");
+    if (startup.refused)
+        std::fprintf(stderr, "deltapick: configuration ignored, using the documented defaults\n");
+
+    deltapick::ui::MainWindow::Options windowOptions;
+    if (!options.screenshotPath.isEmpty()) {
+        windowOptions.startupDialogs = false;
+        windowOptions.rememberGeometry = false;
+        deltapick::ui::MainWindow window(startup, windowOptions);
+        const QString error = window.saveScreenshot(options.screenshotPath);
+        if (!error.isEmpty()) {
+            std::fprintf(stderr, "deltapick: %s\n", qPrintable(error));
+            return 1;
+        }
+        return 0;
+    }
+    deltapick::ui::MainWindow window(startup, windowOptions);
+    window.show();
+    return QCoreApplication::exec();
+}
