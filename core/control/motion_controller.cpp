@@ -435,6 +435,8 @@ void MotionController::emergencyStop(const QString &reason)
 
 void MotionController::raiseFault(const QString &message, bool emergency)
 {
+    if (m_state == MotionState::Fault || m_state == MotionState::EStop)
+        return; // keep the first cause; a reset in progress is not interrupted
     if (emergency) {
         emergencyStop(message);
         return;
@@ -445,8 +447,6 @@ void MotionController::raiseFault(const QString &message, bool emergency)
     m_command.setZero();
     if (wasMoving)
         emit trajectoryFinished(false, message);
-    if (m_state == MotionState::Fault || m_state == MotionState::EStop)
-        return; // keep the first cause
     setState(MotionState::Fault, message);
     emit faultRaised(message);
     m_sequences.clear();
@@ -539,22 +539,30 @@ void MotionController::onBatchFinished(int bus, quint64 token, const Transaction
         startWrites();
         break;
     case Phase::Write: {
-        // Measure the horizon: from the position sample to the moment the new command is in the drive.
-        double sum = 0.0;
-        int n = 0;
-        for (const auto &busResults : m_results)
-            for (const auto &r : busResults)
-                if (r.ok()) {
-                    sum += double(r.replyTimeNs - m_startNs) * 1e-9;
-                    ++n;
-                }
-        if (n > 0) {
-            const double horizon = sum / n - m_sampleTime;
-            if (horizon > 0.0 && horizon < 1.0)
-                m_horizon += 0.2 * (horizon - m_horizon);
+        // Measure each joint's horizon: from its position sample to the moment its new command is in
+        // the drive (the write reply's end, less the reply's own time on the wire).
+        double horizonSum = 0.0;
+        for (int b = 0; b < int(m_results.size()); ++b) {
+            const auto &cfg = m_config.buses[b];
+            const modbus::SerialLine line{cfg.baud, cfg.bitsPerCharacter()};
+            const double replyWire = cfg.transport == drivebus::BusTransport::RtuSerial
+                                         ? std::chrono::duration<double>(modbus::frameTime(8, line)).count()
+                                         : 0.0;
+            for (const auto &r : m_results[b]) {
+                if (!r.ok() || r.drive < 0 || r.drive >= int(cfg.drives.size()))
+                    continue;
+                const auto j = std::size_t(cfg.drives[r.drive].joint);
+                const double h = double(r.replyTimeNs - m_startNs) * 1e-9 - replyWire - m_jointSampleTime[j];
+                if (h > 0.0 && h < 1.0)
+                    m_jointHorizon[j] += 0.2 * (h - m_jointHorizon[j]);
+            }
         }
+        for (double h : m_jointHorizon)
+            horizonSum += h;
+        m_horizon = horizonSum / 4.0;
         if (!m_sequences.empty() && allBusesOpen()) {
             m_phase = Phase::Sequence;
+            m_sequenceInCycle = true;
             m_outstanding = int(m_buses.size());
             const quint64 t = ++m_token;
             for (int b = 0; b < int(m_buses.size()); ++b) {
@@ -648,15 +656,23 @@ void MotionController::processReads()
             sampleSum += rt.sampleTime;
             ++samples;
             const auto &drive = cfg.drives[r.drive];
+            m_jointSampleTime[std::size_t(drive.joint)] = rt.sampleTime;
             q[drive.joint] = drivebus::jointAngleFromIncrements(drive, extended);
         }
     }
     m_stats.addErrors(m_cycleErrors, crc, timeouts);
     m_sampleTime = samples > 0 ? sampleSum / samples : now();
+    for (double &t : m_jointSampleTime) {
+        if (t < m_sampleTime - 1.0 || t > m_sampleTime + 1.0) // a joint that did not answer this cycle
+            t = m_sampleTime;
+    }
     const double period = m_lastSampleTime >= 0.0 ? m_sampleTime - m_lastSampleTime : 0.0;
     m_lastSampleTime = m_sampleTime;
-    if (period > 0.0)
+    // A cycle that carried a device-control sequence is long by design; the statistics describe the
+    // cyclic traffic only.
+    if (period > 0.0 && !m_sequenceInCycle)
         m_stats.addPeriod(period);
+    m_sequenceInCycle = false;
 
     // Encoder plausibility: no joint can move further in one cycle than its speed limit allows.
     if (m_referenced && period > 0.0 && m_state != MotionState::Disconnected) {
@@ -698,6 +714,15 @@ bool MotionController::desiredJoints(double t, JointVector &q, const JointVector
     if (!ik.ok())
         return false;
     q = ik.joints;
+    return true;
+}
+
+bool MotionController::desiredJoint(int joint, double t, double &q) const
+{
+    const kinematics::IkResult ik = m_kin.inverse(m_trajectory->sample(t).pose, &m_qd);
+    if (!ik.ok())
+        return false;
+    q = ik.joints[joint];
     return true;
 }
 
@@ -754,8 +779,15 @@ void MotionController::computeCommands(double period)
             m_trajectoryTime += m_timeRate * period;
             const double t = m_trajectoryTime;
             const JointVector prev = m_qd;
-            const bool ok = desiredJoints(t, qd, prev) && desiredJoints(t + m_timeRate * horizon, qdNext, qd)
-                            && desiredJoints(t + m_timeRate * (horizon + period), qdAfter, qdNext);
+            bool ok = desiredJoints(t, qd, prev);
+            // Each joint at its own sample time and horizon (trajectory time runs at m_timeRate).
+            for (int j = 0; j < 4 && ok; ++j) {
+                const auto uj = std::size_t(j);
+                const double tj = t + m_timeRate * (m_jointSampleTime[uj] - m_sampleTime);
+                const double hj = std::clamp(m_jointHorizon[uj], 0.0, 2.0 * period);
+                ok = desiredJoint(j, tj, qd[j]) && desiredJoint(j, tj + m_timeRate * hj, qdNext[j])
+                     && desiredJoint(j, tj + m_timeRate * (hj + period), qdAfter[j]);
+            }
             if (!ok) {
                 raiseFault(QStringLiteral("the trajectory left the workspace at t = %1 s").arg(t, 0, 'f', 3), false);
                 return;
@@ -784,7 +816,8 @@ void MotionController::computeCommands(double period)
         }
         m_qd = qd;
         for (int j = 0; j < 4; ++j) {
-            u[j] = m_controllers[std::size_t(j)].update({qd[j], qdNext[j], qdAfter[j], m_q[j], period, horizon});
+            const double hj = std::clamp(m_jointHorizon[std::size_t(j)], 0.0, 2.0 * period);
+            u[j] = m_controllers[std::size_t(j)].update({qd[j], qdNext[j], qdAfter[j], m_q[j], period, hj});
         }
         const double followingError = (qd - m_q).cwiseAbs().maxCoeff();
         if (m_config.followingErrorLimit > 0.0 && followingError > m_config.followingErrorLimit) {

@@ -123,6 +123,7 @@ private:
     [[nodiscard]] bool allBusesOpen() const;
     [[nodiscard]] QString driveName(int bus, int drive) const;
     bool desiredJoints(double t, kinematics::JointVector &q, const kinematics::JointVector &previous) const;
+    bool desiredJoint(int joint, double t, double &q) const;
     void holdCurrentPosition();
     void advanceJog(double period);
 
@@ -157,8 +158,13 @@ private:
     double m_sampleTime = 0.0;
     double m_lastSampleTime = -1.0;
     double m_lastCycleStart = -1.0;
-    double m_horizon = 0.02;    ///< measured: sample → write taking effect [s]
+    double m_horizon = 0.02;    ///< measured: sample → write taking effect [s], mean over joints
+    /// Per joint: when its position was sampled [s since start] and how long after that its new
+    /// command takes effect [s]. The four positions of one cycle are read milliseconds apart.
+    std::array<double, 4> m_jointSampleTime{};
+    std::array<double, 4> m_jointHorizon{0.02, 0.02, 0.02, 0.02};
     std::uint32_t m_cycleErrors = 0;
+    bool m_sequenceInCycle = false; ///< the last cycle carried a sequence step: its period is not typical
 
     std::shared_ptr<const motion::Trajectory> m_trajectory;
     double m_trajectoryTime = 0.0;

@@ -1,7 +1,8 @@
 # deltapick-bench: one executable, one sub-command per area. Benchmarks measure; they assert nothing.
 qt_add_executable(deltapick-bench
   bench_main.cpp bench_util.h bench_commands.h
-  bench_kinematics.cpp)
+  bench_kinematics.cpp
+  bench_control.cpp)
 target_link_libraries(deltapick-bench PRIVATE deltapick::core Qt6::Core deltapick::defaults)
 target_include_directories(deltapick-bench PRIVATE ${PROJECT_SOURCE_DIR})
 install(TARGETS deltapick-bench RUNTIME DESTINATION bin)
@@ -10,3 +11,12 @@ install(TARGETS deltapick-bench RUNTIME DESTINATION bin)
 add_test(NAME bench_kinematics_smoke COMMAND deltapick-bench kinematics --quick --repeats 1)
 set_tests_properties(bench_kinematics_smoke PROPERTIES LABELS "bench" TIMEOUT 120
   PASS_REGULAR_EXPRESSION "\"ik_ns\"")
+
+# deltapick-bench vision: the paper's pipeline in C++ and Python (paper_pipeline.py, found through this
+# directory) against DeltaPick's fast detector.
+target_sources(deltapick-bench PRIVATE bench_vision.cpp)
+target_link_libraries(deltapick-bench PRIVATE deltapick::vision)
+target_compile_definitions(deltapick-bench PRIVATE DELTAPICK_BENCH_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+add_test(NAME bench_vision_smoke COMMAND deltapick-bench vision --quick --repeats 1)
+set_tests_properties(bench_vision_smoke PROPERTIES LABELS "bench" TIMEOUT 300
+  PASS_REGULAR_EXPRESSION "\"benchmark\":\"vision\"")

@@ -7,6 +7,7 @@
 
 #include <QJsonObject>
 
+#include <cmath>
 #include <random>
 #include <vector>
 
@@ -65,10 +66,33 @@ ModelFigures measure(PlatformKind kind, const BenchOptions &o)
     return f;
 }
 
+/// libm costs measured in the same run: machines differ by 3× in libm speed, so the IK figure is
+/// also reported against the cost of the four inverse-trigonometric calls it cannot avoid.
+struct LibmBaseline
+{
+    double atan2Ns = 0, asinNs = 0, sqrtNs = 0;
+};
+
+LibmBaseline measureLibm(const BenchOptions &o)
+{
+    std::mt19937_64 rng(o.seed);
+    std::uniform_real_distribution<double> d(-0.7, 0.7);
+    std::vector<double> x(4096);
+    for (double &v : x)
+        v = d(rng);
+    const int n = int(x.size());
+    LibmBaseline b;
+    b.atan2Ns = medianNsPerCall(o.repeats, n, [&](int i) { keep(std::atan2(x[std::size_t(i)], 0.5)); });
+    b.asinNs = medianNsPerCall(o.repeats, n, [&](int i) { keep(std::asin(x[std::size_t(i)])); });
+    b.sqrtNs = medianNsPerCall(o.repeats, n, [&](int i) { keep(std::sqrt(x[std::size_t(i)] + 1.0)); });
+    return b;
+}
+
 } // namespace
 
 int runKinematics(const BenchOptions &o)
 {
+    const LibmBaseline libm = measureLibm(o);
     Table table({"platform model", "IK [ns]", "FK [ns]", "FK iterations", "Jacobian [ns]"});
     QJsonObject json{{QStringLiteral("benchmark"), QStringLiteral("kinematics")},
                      {QStringLiteral("repeats"), o.repeats},
@@ -84,8 +108,15 @@ int runKinematics(const BenchOptions &o)
                                   {QStringLiteral("jacobian_ns"), f.jacobianNs}});
     }
     table.print();
+    const double ikDefault = models.value(QStringLiteral("articulated-plate")).toObject().value(QStringLiteral("ik_ns")).toDouble();
+    std::printf("\nlibm in this run: atan2 %.1f ns, asin %.1f ns, sqrt %.1f ns; default-model IK = %.2f x (4 x asin)\n",
+                libm.atan2Ns, libm.asinNs, libm.sqrtNs, ikDefault / (4 * libm.asinNs));
     std::printf("targets: IK <= 100 ns, FK <= 1500 ns (4-arm IK, FK warm-started 1 mm / 10 mrad away)\n");
     json.insert(QStringLiteral("models"), models);
+    json.insert(QStringLiteral("libm_atan2_ns"), libm.atan2Ns);
+    json.insert(QStringLiteral("libm_asin_ns"), libm.asinNs);
+    json.insert(QStringLiteral("libm_sqrt_ns"), libm.sqrtNs);
+    json.insert(QStringLiteral("ik_over_4_asin"), ikDefault / (4 * libm.asinNs));
     printJsonLine(json);
     return 0;
 }

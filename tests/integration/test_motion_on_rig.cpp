@@ -140,6 +140,7 @@ private slots:
         RigFixture f(rc, mc);
         QVERIFY2(f.ok, qPrintable(f.error));
         QVERIFY(f.bringUp());
+        QSignalSpy faults(f.controller, &control::MotionController::faultRaised);
         f.rig->injectDriveAlarm(1, drives::kinco::error_bit::OverCurrent);
         QVERIFY(f.waitFor(MotionState::EStop, 3000));
         QTest::qWait(300);
@@ -148,7 +149,10 @@ private slots:
             QVERIFY(truth.drives[std::size_t(j)].state != drives::ds402::State::OperationEnabled);
         // Recovery without restarting: reset, enable again.
         f.thread->invoke([](control::MotionController &c) { c.resetFault(); });
-        QVERIFY(f.waitFor(MotionState::Connected, 3000));
+        const bool reset = f.waitFor(MotionState::Connected, 3000);
+        for (const auto &fault : faults)
+            qInfo("fault: %s", qPrintable(fault.at(0).toString()));
+        QVERIFY(reset);
         f.thread->invoke([](control::MotionController &c) { c.enableDrives(); });
         QVERIFY(f.waitFor(MotionState::Enabled, 3000));
     }

@@ -24,6 +24,8 @@ VirtualRig::VirtualRig(VirtualRigConfig config)
 {
     m_initialPose = m_config.initialPose.value_or(m_kin.homePose());
     const DriveTrainParams train = trainOf(m_config.drivePreset);
+    if (m_config.brakeHoldingTorque < 0.0)
+        m_config.brakeHoldingTorque = m_config.drivePreset == DriveTrainPreset::BonmetDirect ? 12.0 : 3.2;
     m_config.mechanism.drive = jointDriveFrom(train);
     MechanismSimConfig simConfig;
     simConfig.step = m_config.step;
@@ -134,15 +136,18 @@ void VirtualRig::plantStep()
         const auto uj = std::size_t(j);
         tau[j] = m_drives[uj]->update(h, DriveFeedback{s.q[j], s.qd[j], m_encoderOffset[uj]});
         // Holding brake: released only while the power stage runs (operation enabled or braking a
-        // quick stop). Modelled as a stiff, critically damped lock at the joint, limited to the brake's
-        // holding torque at the motor: k = 2e4 N·m/rad at the joint keeps ω_n ≈ 170 rad/s, stable at 1 ms.
+        // quick stop). Modelled as a critically damped lock at the joint with ω_n = 150 rad/s on the
+        // joint's own inertia (ω h = 0.15 and c h / I = 0.3 at 1 ms: well inside the stable range),
+        // limited to the brake's holding torque at the motor.
         const auto state = m_drives[uj]->snapshot().state;
         const bool powered = state == drives::ds402::State::OperationEnabled || state == drives::ds402::State::QuickStopActive;
         if (!powered && m_config.brakeHoldingTorque > 0.0) {
             if (!m_braked[uj])
                 m_brakeAngle[uj] = s.q[j];
             m_braked[uj] = true;
-            constexpr double kJoint = 2.0e4, cJoint = 240.0;
+            const double inertia = drive.reflectedInertia() + m_config.mechanism.armInertia(m_config.geometry.upperArm);
+            constexpr double omega = 150.0;
+            const double kJoint = inertia * omega * omega, cJoint = 2.0 * inertia * omega;
             const double jointTorque = -(kJoint * (s.q[j] - m_brakeAngle[uj]) + cJoint * s.qd[j]);
             const double motorTorque = jointTorque / (drive.gearRatio * drive.efficiency);
             tau[j] += std::clamp(motorTorque, -m_config.brakeHoldingTorque, m_config.brakeHoldingTorque);

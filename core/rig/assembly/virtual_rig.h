@@ -60,7 +60,9 @@ struct VirtualRigConfig
     CellParams cell;
     /// Motor holding brakes: engaged whenever a drive's power stage is not operating, as on a real delta
     /// (an unbraked arm falls when its drive is disabled). Holding torque at the motor [N·m]; 0 = no brakes.
-    double brakeHoldingTorque = 3.2;           ///< (assumption: SME80S-class brake, ~1.3 × rated torque)
+    /// < 0 = the preset's: 3.2 N·m for the geared SME80S (assumption: ~1.3 × rated), 12 N·m for the direct
+    /// drive, which must hold the whole arm without a gearbox (assumption; the paper names no brake).
+    double brakeHoldingTorque = -1.0;
     /// Called inside every plant step (plant thread, rig lock held) with dt: the IO board bridge and
     /// the camera hook in here.
     std::function<void(double dt)> onStep;
