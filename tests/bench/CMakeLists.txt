@@ -2,7 +2,8 @@
 qt_add_executable(deltapick-bench
   bench_main.cpp bench_util.h bench_commands.h
   bench_kinematics.cpp
-  bench_control.cpp)
+  bench_control.cpp
+  bench_rig.cpp)
 target_link_libraries(deltapick-bench PRIVATE deltapick::core Qt6::Core deltapick::defaults)
 target_include_directories(deltapick-bench PRIVATE ${PROJECT_SOURCE_DIR})
 install(TARGETS deltapick-bench RUNTIME DESTINATION bin)
@@ -20,3 +21,7 @@ target_compile_definitions(deltapick-bench PRIVATE DELTAPICK_BENCH_SOURCE_DIR="$
 add_test(NAME bench_vision_smoke COMMAND deltapick-bench vision --quick --repeats 1)
 set_tests_properties(bench_vision_smoke PROPERTIES LABELS "bench" TIMEOUT 300
   PASS_REGULAR_EXPRESSION "\"benchmark\":\"vision\"")
+
+add_test(NAME bench_rig_smoke COMMAND deltapick-bench rig --quick --repeats 1)
+set_tests_properties(bench_rig_smoke PROPERTIES LABELS "bench" TIMEOUT 120
+  PASS_REGULAR_EXPRESSION "\"full_plant_real_time_factor\"")

@@ -20,6 +20,7 @@ struct Command
 
 constexpr Command kCommands[] = {
     {"kinematics", "ns per 4-arm IK, FK, Jacobian and per-sample path check, per platform model", &runKinematics},
+    {"rig", "real-time factor of the virtual rig's plant: mechanism alone and with four drives and the cell", &runRig},
     {"control", "bus cycle budget, the paper's Table 4 tracking on the rig, geared vs direct-drive torque", &runControl},
     {"vision", "detection ms/frame: paper C++ vs Python vs fast, equivalence, position/angle error", &runVision},
 };
