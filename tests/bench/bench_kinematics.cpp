@@ -4,6 +4,9 @@
 
 #include "core/kinematics/delta_kinematics.h"
 #include "core/kinematics/workspace.h"
+#include "core/motion/path.h"
+#include "core/motion/path_trajectory.h"
+#include "core/motion/trajectory_check.h"
 
 #include <QJsonObject>
 
@@ -21,6 +24,8 @@ struct ModelFigures
 {
     double ikNs = 0, fkNs = 0, jacobianNs = 0;
     double fkIterations = 0;
+    double checkNsPerSample = 0;
+    int checkSamples = 0;
 };
 
 std::vector<Pose> reachablePoses(const DeltaKinematics &kin, std::size_t count, unsigned seed,
@@ -63,6 +68,20 @@ ModelFigures measure(PlatformKind kind, const BenchOptions &o)
     f.jacobianNs = medianNsPerCall(o.repeats, int(n), [&](int i) {
         keep(kin.jacobian(poses[std::size_t(i)], joints[std::size_t(i)]));
     });
+    // Whole-trajectory pre-check: the paper's circle (r = 100 mm, 4 s) sampled every 1 ms, IK with
+    // continuity plus joint speed/acceleration/jerk checks, per sample.
+    const Pose home = kin.homePose();
+    auto circle = std::make_shared<motion::ArcPath>(motion::circlePath(0.0, 0.0, home.z, 0.100));
+    const auto trajectory = motion::PathTrajectory::withLaw(circle, motion::MotionLaw::Polynomial345, 4.0);
+    if (trajectory) {
+        const auto limits = motion::JointLimits::from(motion::DriveTrain{});
+        const motion::TrajectoryCheck first = motion::checkTrajectory(trajectory.value(), kin, limits, 1e-3);
+        // A model that cannot follow the circle stops at its first failing sample: divide by what was checked.
+        f.checkSamples = first.ok() ? 4001 : first.sample + 1;
+        f.checkNsPerSample = medianNsPerCall(o.repeats, 1, [&](int) {
+                                 keep(motion::checkTrajectory(trajectory.value(), kin, limits, 1e-3));
+                             }) / double(std::max(1, f.checkSamples));
+    }
     return f;
 }
 
@@ -93,19 +112,22 @@ LibmBaseline measureLibm(const BenchOptions &o)
 int runKinematics(const BenchOptions &o)
 {
     const LibmBaseline libm = measureLibm(o);
-    Table table({"platform model", "IK [ns]", "FK [ns]", "FK iterations", "Jacobian [ns]"});
+    Table table({"platform model", "IK [ns]", "FK [ns]", "FK iterations", "Jacobian [ns]", "path check [ns/sample]"});
     QJsonObject json{{QStringLiteral("benchmark"), QStringLiteral("kinematics")},
                      {QStringLiteral("repeats"), o.repeats},
                      {QStringLiteral("seed"), double(o.seed)}};
     QJsonObject models;
     for (auto kind : {PlatformKind::ArticulatedPlate, PlatformKind::PaperRigid, PlatformKind::ThreeArmsRotary}) {
         const ModelFigures f = measure(kind, o);
-        table.add({platformKindName(kind), fmt(f.ikNs), fmt(f.fkNs), fmt(f.fkIterations, 2), fmt(f.jacobianNs)});
+        table.add({platformKindName(kind), fmt(f.ikNs), fmt(f.fkNs), fmt(f.fkIterations, 2), fmt(f.jacobianNs),
+                   fmt(f.checkNsPerSample)});
         models.insert(QString::fromLatin1(platformKindName(kind)),
                       QJsonObject{{QStringLiteral("ik_ns"), f.ikNs},
                                   {QStringLiteral("fk_ns"), f.fkNs},
                                   {QStringLiteral("fk_iterations"), f.fkIterations},
-                                  {QStringLiteral("jacobian_ns"), f.jacobianNs}});
+                                  {QStringLiteral("jacobian_ns"), f.jacobianNs},
+                                  {QStringLiteral("path_check_ns_per_sample"), f.checkNsPerSample},
+                                  {QStringLiteral("path_check_samples"), f.checkSamples}});
     }
     table.print();
     const double ikDefault = models.value(QStringLiteral("articulated-plate")).toObject().value(QStringLiteral("ik_ns")).toDouble();
