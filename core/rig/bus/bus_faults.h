@@ -14,7 +14,7 @@ namespace deltapick::rig {
 
 struct BusFaults
 {
-    std::set<std::uint8_t> silentUnits;     ///< these unit ids never answer (dead drive, broken stub)
+    std::set<std::uint8_t> silentUnits;     ///< these unit ids never answer (dead drive, broken drop cable)
     double crcCorruptionProbability = 0.0;  ///< per reply: its CRC is damaged (length kept) [0, 1]
     double latencySpikeProbability = 0.0;   ///< per reply: `latencySpike` is added [0, 1]
     std::chrono::nanoseconds latencySpike{0};
