@@ -45,8 +45,10 @@ int main(int argc, char **argv)
     const QCommandLineOption link(QStringLiteral("link"), QStringLiteral("Also create symlinks PREFIX0, PREFIX1, ... to the bus devices."), QStringLiteral("prefix"));
     const QCommandLineOption tcp(QStringLiteral("tcp"), QStringLiteral("Also serve the drives over Modbus TCP on 127.0.0.1:PORT (0 = any free port)."), QStringLiteral("port"));
     const QCommandLineOption direct(QStringLiteral("bonmet"), QStringLiteral("The paper's first version: Bonmet 6 N·m direct drive, no gearbox."));
+    const QCommandLineOption noIo(QStringLiteral("no-io-board"), QStringLiteral("Do not run the IO-board firmware (conveyor and suction then have no controller)."));
+    const QCommandLineOption ioPort(QStringLiteral("io-port"), QStringLiteral("Stable path for the IO board's serial port."), QStringLiteral("path"));
     const QCommandLineOption seed(QStringLiteral("seed"), QStringLiteral("Random seed for faults and parts."), QStringLiteral("n"), QStringLiteral("1"));
-    parser.addOptions({baud, perDrive, parity, latency, link, tcp, direct, seed});
+    parser.addOptions({baud, perDrive, parity, latency, link, tcp, direct, noIo, ioPort, seed});
     rig::addFaultOptions(parser);
     parser.process(app);
 
@@ -65,6 +67,8 @@ int main(int argc, char **argv)
     config.tcpPort = quint16(parser.value(tcp).toUInt());
     config.drivePreset = parser.isSet(direct) ? rig::DriveTrainPreset::BonmetDirect : rig::DriveTrainPreset::KincoGeared;
     config.seed = parser.value(seed).toULongLong();
+    config.withIoBoard = rig::VirtualRig::hasIoBoard() && !parser.isSet(noIo);
+    config.ioBoardPortPath = parser.value(ioPort).toStdString();
 
     QString faultError;
     const auto faults = rig::parseFaultOptions(parser, &faultError);
@@ -88,6 +92,8 @@ int main(int argc, char **argv)
         std::printf("bus %zu: %s  (Modbus RTU, %d baud, %s, drives %d-%d = joints %d-%d)\n", i + 1, paths[i].c_str(),
                     config.line.baud, config.line.bitsPerChar == 11 ? "8E1" : "8N1", first, last, first, last);
     }
+    if (config.withIoBoard)
+        std::printf("io board: %s  (DeltaPick IO protocol, 115200 8N1, real firmware in simavr)\n", virtualRig.ioBoardPortPath().c_str());
     if (config.tcpGateway)
         std::printf("tcp: 127.0.0.1:%u  (Modbus TCP, unit ids 1-4)\n", unsigned(virtualRig.tcpPort()));
     std::printf("ready: the arms rest at the home pose with the brakes on; Ctrl+C stops the rig\n");

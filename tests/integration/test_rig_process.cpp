@@ -4,6 +4,7 @@
 #include <QFileInfo>
 #include <QProcess>
 #include <QRegularExpression>
+#include <QSerialPort>
 #include <QStandardPaths>
 #include <QTest>
 
@@ -45,6 +46,24 @@ private slots:
             QVERIFY2(reply.contains(QStringLiteral("[%1]:").arg(0x3200 + 1)), qPrintable(reply));
         } else {
             qWarning("mbpoll not installed: standard-client part not exercised");
+        }
+
+        // The IO board's real firmware answers on its own port: opening it resets the board (as a Uno's
+        // DTR does) and the firmware announces itself.
+        const auto io = QRegularExpression(QStringLiteral("io board: (\\S+)")).match(out);
+        if (io.hasMatch()) {
+            QSerialPort port;
+            port.setPortName(io.captured(1));
+            port.setBaudRate(115200);
+            QVERIFY2(port.open(QIODevice::ReadWrite), qPrintable(port.errorString()));
+            QByteArray seen;
+            QVERIFY2(QTest::qWaitFor([&] {
+                port.waitForReadyRead(20);
+                seen += port.readAll();
+                return seen.contains("DELTAPICK-IO");
+            }, 10000), seen.constData());
+        } else {
+            qWarning("this build has no IO-board simulator");
         }
 
         ::kill(pid_t(rig.processId()), SIGTERM);

@@ -3,6 +3,11 @@
 #include "core/drives/kinco_units.h"
 #include "core/rig/drive/drive_train_params.h"
 
+#if DELTAPICK_HAVE_IO_BOARD
+#include "core/rig/ioboard/io_board_cell_link.h"
+#include "core/rig/ioboard/simulated_io_board.h"
+#endif
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -17,6 +22,28 @@ DriveTrainParams trainOf(DriveTrainPreset preset)
 }
 
 } // namespace
+
+struct VirtualRig::IoBoardWiring
+{
+#if DELTAPICK_HAVE_IO_BOARD
+    std::unique_ptr<SimulatedIoBoard> board;
+    IoBoardCellLink link;
+#endif
+};
+
+bool VirtualRig::hasIoBoard()
+{
+    return DELTAPICK_HAVE_IO_BOARD != 0;
+}
+
+std::string VirtualRig::ioBoardPortPath() const
+{
+#if DELTAPICK_HAVE_IO_BOARD
+    if (m_io && m_io->board)
+        return m_io->board->portPath();
+#endif
+    return {};
+}
 
 VirtualRig::VirtualRig(VirtualRigConfig config)
     : m_config(std::move(config))
@@ -71,6 +98,20 @@ bool VirtualRig::start(std::string *why, bool threaded)
         m_buses = makeRtuBuses(devices, m_config.topology, base, m_config.linkPrefix);
         for (auto &bus : m_buses)
             bus->start();
+        if (m_config.withIoBoard && m_cell) {
+#if DELTAPICK_HAVE_IO_BOARD
+            SimulatedIoBoardOptions io;
+            io.outputFullScale = m_config.cell.conveyor.setPointFullScale;
+            io.portPath = m_config.ioBoardPortPath;
+            m_io = std::make_unique<IoBoardWiring>();
+            m_io->board = std::make_unique<SimulatedIoBoard>(io);
+            std::string ioError;
+            if (!m_io->board->start(&ioError))
+                throw std::runtime_error("IO board: " + ioError);
+#else
+            throw std::runtime_error("this build has no IO-board simulator (the firmware toolchain was missing)");
+#endif
+        }
         if (m_config.tcpGateway) {
             ModbusTcpServerConfig tcp;
             tcp.port = m_config.tcpPort;
@@ -84,6 +125,7 @@ bool VirtualRig::start(std::string *why, bool threaded)
             *why = std::string("virtual rig: ") + e.what();
         m_buses.clear();
         m_tcp.reset();
+        m_io.reset();
         return false;
     }
     m_started = true;
@@ -112,6 +154,11 @@ void VirtualRig::stop()
     if (m_tcp)
         m_tcp->stop();
     m_tcp.reset();
+#if DELTAPICK_HAVE_IO_BOARD
+    if (m_io && m_io->board)
+        m_io->board->stop();
+#endif
+    m_io.reset();
     m_started = false;
 }
 
@@ -158,6 +205,10 @@ void VirtualRig::plantStep()
     m_mechanism->setMotorTorques(tau);
     m_mechanism->step();
     if (m_cell) {
+#if DELTAPICK_HAVE_IO_BOARD
+        if (m_io && m_io->board)
+            m_io->link.exchange(*m_io->board, m_cell->conveyor(), m_cell->suction());
+#endif
         const MechanismState &after = m_mechanism->groundTruth();
         m_cell->step(h, after.pose.position(), after.pose.phi);
         m_mechanism->setPayloadMass(m_cell->payloadMass());

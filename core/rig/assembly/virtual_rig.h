@@ -63,6 +63,10 @@ struct VirtualRigConfig
     /// < 0 = the preset's: 3.2 N·m for the geared SME80S (assumption: ~1.3 × rated), 12 N·m for the direct
     /// drive, which must hold the whole arm without a gearbox (assumption; the paper names no brake).
     double brakeHoldingTorque = -1.0;
+    /// Run the real IO-board firmware in simavr, its pins wired to the conveyor and the suction (needs the
+    /// firmware toolchain at build time; see hasIoBoard()).
+    bool withIoBoard = false;
+    std::string ioBoardPortPath;               ///< optional stable path for the board's port
     /// Called inside every plant step (plant thread, rig lock held) with dt: the IO board bridge and
     /// the camera hook in here.
     std::function<void(double dt)> onStep;
@@ -101,6 +105,9 @@ public:
     [[nodiscard]] const VirtualRigConfig &config() const { return m_config; }
     [[nodiscard]] std::vector<std::string> busDevicePaths() const;
     [[nodiscard]] std::uint16_t tcpPort() const;
+    /// Whether this build can run the IO board, and the port its firmware answers on ("" without one).
+    [[nodiscard]] static bool hasIoBoard();
+    [[nodiscard]] std::string ioBoardPortPath() const;
     /// The drive-bus configuration that connects DeltaPick's controller to this rig's buses.
     [[nodiscard]] QVector<drivebus::DriveBusConfig> driveBusConfigs(int timeoutMs = 30) const;
     [[nodiscard]] int encoderResolution() const;
@@ -143,6 +150,8 @@ private:
     std::unique_ptr<MechanismSim> m_mechanism;
     std::unique_ptr<CellWorld> m_cell;
     std::unique_ptr<PacedRunner> m_runner;
+    struct IoBoardWiring;
+    std::unique_ptr<IoBoardWiring> m_io;
     mutable std::mutex m_mutex; ///< plant state: mechanism, cell (drives lock themselves)
     std::uint64_t m_steps = 0;
     bool m_started = false;

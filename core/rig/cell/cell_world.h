@@ -50,6 +50,9 @@ public:
     // --- Ground truth (tests and benchmarks only) ----------------------------------------------------
     [[nodiscard]] double time() const { return m_time; }
     [[nodiscard]] const Conveyor &conveyor() const { return m_conveyor; }
+    /// Mutable access for the IO board's wiring (IoBoardCellLink), which drives the set-point and valve.
+    [[nodiscard]] Conveyor &conveyor() { return m_conveyor; }
+    [[nodiscard]] Suction &suction() { return m_suction; }
     [[nodiscard]] const PartWorld &parts() const { return m_parts; }
     [[nodiscard]] const Suction &suction() const { return m_suction; }
     [[nodiscard]] const PartSpawner &spawner() const { return m_spawner; }
