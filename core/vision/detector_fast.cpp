@@ -190,17 +190,9 @@ std::vector<std::vector<cv::Rect>> FastDetector::classRegions(const cv::Size &cr
 DetectionResult FastDetector::detect(const cv::Mat &bgr)
 {
     DetectionResult result;
-    if (!m_paramError.isEmpty()) {
-        result.status = FrameStatus::BadParameters;
-        result.message = m_paramError;
+    FrameCheck check;
+    if (!admitFrame(m_paramError, bgr, m_params, result, check))
         return result;
-    }
-    const FrameCheck check = checkFrame(bgr, m_params);
-    if (!check.ok()) {
-        result.status = check.status;
-        result.message = check.message;
-        return result;
-    }
     try {
         const int margin = 2 * m_params.morphologyRadius() + 1;
         const cv::Rect crop = cv::Rect(check.roi.x - margin, check.roi.y - margin, check.roi.width + 2 * margin,

@@ -27,17 +27,9 @@ QStringList PaperDetector::setParams(const DetectorParams &params)
 DetectionResult PaperDetector::detect(const cv::Mat &bgr)
 {
     DetectionResult result;
-    if (!m_paramError.isEmpty()) {
-        result.status = FrameStatus::BadParameters;
-        result.message = m_paramError;
+    FrameCheck check;
+    if (!admitFrame(m_paramError, bgr, m_params, result, check))
         return result;
-    }
-    const FrameCheck check = checkFrame(bgr, m_params);
-    if (!check.ok()) {
-        result.status = check.status;
-        result.message = check.message;
-        return result;
-    }
     try {
         cv::cvtColor(bgr, m_hsv, cv::COLOR_BGR2HSV);
         std::vector<std::vector<cv::Point>> contours;

@@ -59,4 +59,21 @@ FrameCheck checkFrame(const cv::Mat &frame, const DetectorParams &params)
     return check;
 }
 
+bool admitFrame(const QString &paramError, const cv::Mat &frame, const DetectorParams &params, DetectionResult &result,
+                FrameCheck &check)
+{
+    if (!paramError.isEmpty()) {
+        result.status = FrameStatus::BadParameters;
+        result.message = paramError;
+        return false;
+    }
+    check = checkFrame(frame, params);
+    if (!check.ok()) {
+        result.status = check.status;
+        result.message = check.message;
+        return false;
+    }
+    return true;
+}
+
 } // namespace deltapick::vision

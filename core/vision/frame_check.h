@@ -21,4 +21,9 @@ struct FrameCheck
 /// Samples the ROI on an 8-pixel grid for the brightness checks (cheap next to detection).
 [[nodiscard]] FrameCheck checkFrame(const cv::Mat &frame, const DetectorParams &params);
 
+/// The entry check both detectors share: refused parameters (`paramError` not empty) or an unusable
+/// frame fill `result` with the status and message and return false; otherwise `check` holds the ROI.
+[[nodiscard]] bool admitFrame(const QString &paramError, const cv::Mat &frame, const DetectorParams &params,
+                              DetectionResult &result, FrameCheck &check);
+
 } // namespace deltapick::vision
