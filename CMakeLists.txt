@@ -15,6 +15,10 @@ option(DELTAPICK_BUILD_GUI "Build the Qt Widgets user interface and the deltapic
 
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Test SerialPort SerialBus Network Sql)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+if(DELTAPICK_BUILD_GUI)
+  # The window's plots (Qt Charts) and its translations (.ts → .qm with lrelease at build time).
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Charts LinguistTools)
+endif()
 qt_standard_project_setup()
 
 include(cmake/DeltaPickWarnings.cmake)

@@ -33,8 +33,16 @@ add_library(deltapick_ui STATIC
   version.h.in)
 add_library(deltapick::ui ALIAS deltapick_ui)
 
+# Panels in their own folders list their files in <folder>/sources.cmake (target_sources on
+# deltapick_ui), so each part of the window is added or removed in one place.
+foreach(part jog teach plots settings alarms calibration cell_scene i18n)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/sources.cmake)
+    include(${CMAKE_CURRENT_SOURCE_DIR}/${part}/sources.cmake)
+  endif()
+endforeach()
+
 target_include_directories(deltapick_ui PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(deltapick_ui PUBLIC deltapick::core Qt6::Widgets PRIVATE deltapick::defaults)
+target_link_libraries(deltapick_ui PUBLIC deltapick::core Qt6::Widgets Qt6::Charts PRIVATE deltapick::defaults)
 
 # The window icon. SVG icons load through Qt's SVG icon engine plugin (Debian: qt6-svg-plugins /
 # libqt6svg6), so the application renders it at every size from one file.

@@ -6,5 +6,5 @@ deltapick_add_core_library(cell
     pick_planner.h pick_planner.cpp
     conveyor_clock.h conveyor_clock.cpp
     cell_types.h cell_types.cpp
-    cell_controller.h cell_controller.cpp cell_picking.cpp
+    cell_controller.h cell_controller.cpp cell_picking.cpp cell_manual.cpp
   LINKS deltapick::motion deltapick::kinematics deltapick::control deltapick::io deltapick::vision Eigen3::Eigen Qt6::Core)

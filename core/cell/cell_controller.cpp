@@ -54,6 +54,7 @@ CellController::CellController(CellConfig config, CellDevices devices, const kin
         connect(c, &control::MotionController::stateChanged, this, &CellController::onMotionState, Qt::QueuedConnection);
         connect(c, &control::MotionController::trajectoryFinished, this, &CellController::onTrajectoryFinished, Qt::QueuedConnection);
         connect(c, &control::MotionController::referencedOffsets, this, [this] { m_referenced = true; }, Qt::QueuedConnection);
+        connect(c, &control::MotionController::jogLimited, this, &CellController::jogLimited, Qt::QueuedConnection);
         connect(c, &control::MotionController::faultRaised, this, [this](const QString &m) {
             if (m_state != CellState::Stopped)
                 fault(QStringLiteral("drives"), m);
@@ -72,7 +73,8 @@ CellController::CellController(CellConfig config, CellDevices devices, const kin
                 fault(QStringLiteral("io"), QStringLiteral("IO board reset (%1): conveyor stopped by the board").arg(fromView(io::resetCauseName(cause))));
         });
         connect(m_dev.io, &io::IoBoard::tripChanged, this, [this](bool tripped, io::TripCause cause) {
-            if (tripped && (m_state == CellState::Running || m_state == CellState::Pausing || m_state == CellState::Paused))
+            if (tripped && (m_state == CellState::Running || m_state == CellState::Pausing || m_state == CellState::Paused
+                            || m_state == CellState::Manual))
                 fault(QStringLiteral("io"), QStringLiteral("IO board tripped: %1").arg(fromView(io::tripCauseName(cause))));
         });
         connect(m_dev.io, &io::IoBoard::errorOccurred, this, [this](const QString &m) { emit alarm(QStringLiteral("io"), QStringLiteral("warning"), m); });
@@ -118,7 +120,8 @@ void CellController::setState(CellState state, const QString &reason)
 
 void CellController::start()
 {
-    if (m_state != CellState::Stopped) {
+    const bool fromManual = m_state == CellState::Manual;
+    if (m_state != CellState::Stopped && !fromManual) {
         emit alarm(QStringLiteral("cell"), QStringLiteral("warning"),
                    QStringLiteral("start ignored: the cell is %1").arg(QLatin1String(cellStateName(m_state))));
         return;
@@ -129,11 +132,13 @@ void CellController::start()
         fault(QStringLiteral("cell"), QStringLiteral("cannot start: %1").arg(why));
         return;
     }
+    if (fromManual)
+        leaveManual();
     m_startStep = 0;
     m_conveyorCommanded = false;
     m_atWait = false;
     m_phaseDeadline = vision::steadyNow() + m_config.deviceTimeout;
-    setState(CellState::Starting, QStringLiteral("connecting devices"));
+    setState(CellState::Starting, fromManual ? QStringLiteral("starting from manual operation") : QStringLiteral("connecting devices"));
     m_tick.start();
     advanceStart();
 }
@@ -158,6 +163,9 @@ void CellController::stop()
 {
     if (m_state == CellState::Stopped || m_state == CellState::Stopping)
         return;
+    if (m_state == CellState::Manual)
+        leaveManual();
+    m_enteringManual = false;
     if (m_state == CellState::Fault || m_state == CellState::EStop || !m_active) {
         setConveyor(0.0);
         setValve(false);
@@ -196,8 +204,12 @@ void CellController::fault(const QString &source, const QString &message, bool e
         }
         m_active.reset();
     }
+    if (m_motion == Motion::Manual)
+        emit manualMoveFinished(false, message);
     m_motion = Motion::None;
     m_recovering = false;
+    m_enteringManual = false;
+    m_manualValve = false;
     emit alarm(source, QStringLiteral("alarm"), message);
     setState(emergency ? CellState::EStop : CellState::Fault, QStringLiteral("%1: %2").arg(source, message));
     m_tick.start();
@@ -229,7 +241,9 @@ void CellController::tick()
     }
     switch (m_state) {
     case CellState::Starting:
-        if (m_recovering)
+        if (m_enteringManual)
+            advanceManualEntry();
+        else if (m_recovering)
             advanceRecovery();
         else
             advanceStart();

@@ -80,6 +80,11 @@ public:
     [[nodiscard]] const CellCounters &counters() const { return m_counters; }
     [[nodiscard]] const vision::Tracker &tracker() const { return m_tracker; }
     [[nodiscard]] bool busy() const { return m_active.has_value(); }
+    /// Whether jog, manual moves, the manual valve and conveyor are accepted now (state Manual, no
+    /// move of the cell's own under way).
+    [[nodiscard]] bool manualAllowed() const;
+    /// The last measured tool pose (asks the motion thread; blocks for at most one event loop turn).
+    [[nodiscard]] kinematics::Pose currentPose() const { return measuredPose(); }
 
 public slots:
     void start();
@@ -89,7 +94,31 @@ public slots:
     void emergencyStop(const QString &reason);
     void recover();
 
+    /// Manual operation (cell_manual.cpp). From Stopped: IO board and drives are brought up (connected,
+    /// referenced, enabled; no camera, conveyor off) and the cell enters Manual; from Paused it enters
+    /// Manual at once. Refused with manualRefused() from every other state.
+    void enterManual();
+    /// Hold-to-jog in Manual, forwarded to the motion controller (which stops the jog unless it is
+    /// repeated within its jog timeout, and at soft and workspace limits: jogLimited()). A zero velocity
+    /// stops at once. Refused with manualRefused() outside Manual or while a manual move runs.
+    void jog(deltapick::control::JogMode mode, const Eigen::Vector4d &velocity);
+    /// A goal-post move (lift 0 when speedFraction's path is straight) to `target` at `speedFraction` of
+    /// the robot's limits (0 < f ≤ 1). Checked for reach before anything moves; ends with
+    /// manualMoveFinished().
+    void moveToPose(const deltapick::kinematics::Pose &target, double speedFraction);
+    /// Stops a manual move or jog along its path.
+    void stopManualMotion();
+    /// Valve and conveyor by hand, Manual only [m/s].
+    void setManualValve(bool open);
+    void setManualConveyor(double speed);
+
 signals:
+    /// A manual move ended: completed, or why not.
+    void manualMoveFinished(bool completed, const QString &message);
+    /// A manual command was not carried out, and why.
+    void manualRefused(const QString &message);
+    /// A jog was held at a soft or workspace limit (from the motion controller).
+    void jogLimited(const QString &message);
     void stateChanged(deltapick::cell::CellState state, const QString &reason);
     void partDecided(const deltapick::cell::PartEvent &event);
     void pickCommanded(const deltapick::cell::PickCommand &command);
@@ -112,13 +141,17 @@ private:
         bool vacuumSeen = false;
         bool vacuumLost = false;
     };
-    enum class Motion { None, Pick, Move };
+    enum class Motion { None, Pick, Move, Manual };
 
     void setState(CellState state, const QString &reason);
     void fault(const QString &source, const QString &message, bool emergency = false);
     void tick();
     void advanceStart();
     void advanceRecovery();
+    /// Enter Manual once the IO board and the drives are up (called from tick while entering).
+    void advanceManualEntry();
+    /// Leaves Manual for Starting (start()): valve closed, conveyor stopped, tracker cleared.
+    void leaveManual();
     void schedule();
     bool commandPick(int trackId, double now);
     void finishPick(bool motionCompleted, const QString &why);
@@ -158,6 +191,7 @@ private:
     bool m_waitingForUpstream = false;  ///< the last plan said "not yet"
     double m_lastVision = 0.0;          ///< [s] newest result's arrival
     double m_lastExposure = 0.0;        ///< [s] newest result's mid-exposure
+    double m_lastFrameLatency = 0.0;    ///< [s] its mid-exposure → arrival here
     int m_consecutiveFailures = 0;
     double m_phaseDeadline = 0.0;       ///< starting / recovering: give up after this
     int m_startStep = 0;
@@ -165,6 +199,8 @@ private:
     double m_lowSpeedSince = 0.0;
     double m_lastClear = 0.0;
     bool m_recovering = false;
+    bool m_enteringManual = false;      ///< Starting on the way to Manual
+    bool m_manualValve = false;
     double m_cameraBadSince = 0.0;      ///< the capture reported lost / frozen since then (0 = fine)
     QString m_cameraProblem;
 };

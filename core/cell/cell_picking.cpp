@@ -30,6 +30,7 @@ void CellController::onVision(const std::shared_ptr<const vision::VisionResult> 
           || m_state == CellState::Starting || m_state == CellState::Stopping))
         return;
     m_lastExposure = result->exposureMid;
+    m_lastFrameLatency = now - result->exposureMid;
     const vision::TrackerEvents events = m_tracker.update(result->conveyorCounts, result->exposureMid, result->observations);
     emit frameLatency(now - result->exposureMid);
     m_counters.confirmed += events.confirmed.size();
@@ -60,6 +61,11 @@ void CellController::schedule()
         return;
     const double now = vision::steadyNow();
     if (now < m_nextPlanAt)
+        return;
+    // Command on fresh data: when the newest frame is older than maxFrameAge, the next one (at most a
+    // frame period away; onVision schedules) is waited for, unless frames arrive older than that
+    // anyway (a slow PC), when waiting would only cost time.
+    if (m_lastExposure > 0.0 && now - m_lastExposure > m_config.maxFrameAge && m_lastFrameLatency <= m_config.maxFrameAge)
         return;
     double earliest = now + 0.25;
     for (int id : m_tracker.available()) {
@@ -163,6 +169,9 @@ void CellController::onTrajectoryFinished(bool completed, const QString &message
     m_motion = Motion::None;
     if (kind == Motion::Pick) {
         finishPick(completed, message);
+    } else if (kind == Motion::Manual) {
+        m_lastTarget = measuredPose();
+        emit manualMoveFinished(completed, completed ? QStringLiteral("reached") : message);
     } else if (kind == Motion::Move && !completed && m_state != CellState::Fault && m_state != CellState::EStop) {
         fault(QStringLiteral("drives"), QStringLiteral("move refused or interrupted: %1").arg(message));
     }

@@ -15,6 +15,7 @@ const char *cellStateName(CellState state)
     case CellState::Stopping: return "stopping";
     case CellState::Fault: return "fault";
     case CellState::EStop: return "e-stop";
+    case CellState::Manual: return "manual";
     }
     return "?";
 }
@@ -51,6 +52,7 @@ QStringList CellConfig::validate() const
     positive("speedTimeout", speedTimeout);
     positive("deviceTimeout", deviceTimeout);
     positive("planLead", planLead);
+    positive("maxFrameAge", maxFrameAge);
     nonNegative("valveLead", valveLead);
     nonNegative("releaseLead", releaseLead);
     nonNegative("confirmDelay", confirmDelay);

@@ -19,7 +19,9 @@
 
 namespace deltapick::cell {
 
-enum class CellState { Stopped, Starting, Running, Pausing, Paused, Stopping, Fault, EStop };
+/// Manual: drives enabled for jog, taught moves and programs; conveyor and valve under the operator's
+/// hand; no picking. Entered from Stopped or Paused (enterManual), left by start() or stop().
+enum class CellState { Stopped, Starting, Running, Pausing, Paused, Stopping, Fault, EStop, Manual };
 
 [[nodiscard]] const char *cellStateName(CellState state);
 
@@ -44,6 +46,9 @@ struct CellConfig
     double speedTimeout = 6.0;         ///< conveyor must reach speed within this [s]
     double deviceTimeout = 8.0;        ///< drives / IO board / camera must be ready within this [s]
     double planLead = 0.06;            ///< a pick starts this long after it is planned [s]
+    /// A pick is commanded only on a frame at most this old (mid-exposure → command); with an older
+    /// one the next result, at most one frame period away, is waited for [s].
+    double maxFrameAge = 0.045;
     double valveLead = 0.04;           ///< valve opens this long before touchdown [s]
     double releaseLead = 0.0;          ///< valve closes this long before arrival at the bin [s]
     double confirmDelay = 0.015;       ///< vacuum switch looked at from touchdown + this [s]

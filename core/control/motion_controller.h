@@ -39,8 +39,6 @@ namespace deltapick::control {
 
 using TelemetryBuffer = TelemetryRing<TelemetrySample, 8192>;
 
-enum class JogMode { Joint, Cartesian };
-
 class MotionController : public QObject
 {
     Q_OBJECT
@@ -205,4 +203,3 @@ private:
 
 Q_DECLARE_METATYPE(deltapick::control::MotionState)
 Q_DECLARE_METATYPE(deltapick::control::CycleStatistics)
-Q_DECLARE_METATYPE(deltapick::control::JogMode)

@@ -8,6 +8,7 @@
 #include "core/kinematics/geometry.h"
 #include "core/motion/limits.h"
 
+#include <QMetaType>
 #include <QVector>
 
 #include <array>
@@ -17,6 +18,9 @@ namespace deltapick::control {
 
 /// disconnected → connected (drives readable, motion forbidden) → enabled (referenced, idle) →
 /// moving → stopping → enabled; fault and e-stop from anywhere (both need resetFault()).
+/// Hold-to-jog: per joint [rad/s] or per tool axis [m/s, rad/s].
+enum class JogMode { Joint, Cartesian };
+
 enum class MotionState { Disconnected, Connected, Enabled, Moving, Stopping, Fault, EStop };
 
 [[nodiscard]] const char *motionStateName(MotionState state);
@@ -69,3 +73,5 @@ struct CycleStatistics
 };
 
 } // namespace deltapick::control
+
+Q_DECLARE_METATYPE(deltapick::control::JogMode)

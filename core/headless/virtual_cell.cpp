@@ -79,6 +79,7 @@ bool VirtualCell::open(QString *error)
     // 50 ms reply timeout: the simulated drives, the IO board's MCU and the camera's renderer share
     // this PC with the product; on real RS485 adapters 30 ms is plenty (docs/control.md).
     mc.buses = m_rig->driveBusConfigs(50);
+    m_motionConfig = mc;
     m_motion = std::make_unique<control::MotionThread>(mc);
     m_motion->start();
 

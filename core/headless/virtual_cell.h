@@ -60,6 +60,10 @@ public:
     [[nodiscard]] vision::RenderedCamera *camera() const { return m_camera; }
     [[nodiscard]] production::ProductionDb *database() const { return m_db.get(); }
     [[nodiscard]] const std::shared_ptr<cell::ConveyorClock> &conveyorClock() const { return m_clock; }
+    /// The detector's settings, shared with the vision thread (thread-safe; live colour tuning).
+    [[nodiscard]] const std::shared_ptr<vision::DetectorSettings> &detectorSettings() const { return m_detector; }
+    /// The robot's kinematics and joint limits the cell plans with.
+    [[nodiscard]] const control::MotionConfig &motionConfig() const { return m_motionConfig; }
     [[nodiscard]] qint64 runId() const { return m_runId; }
     [[nodiscard]] const rig::RigCalibrationResult &calibration() const { return m_calibration; }
     [[nodiscard]] const VirtualCellOptions &options() const { return m_options; }
@@ -76,6 +80,7 @@ private:
     rig::RigCalibrationResult m_calibration;
     bool m_commissioned = false;
     std::shared_ptr<cell::ConveyorClock> m_clock;
+    control::MotionConfig m_motionConfig;
     std::unique_ptr<control::MotionThread> m_motion;
     std::unique_ptr<io::SerialIoBoard> m_io;
     vision::RenderedCamera *m_camera = nullptr; ///< owned by m_capture

@@ -9,3 +9,10 @@ if(TARGET deltapick_headless AND DELTAPICK_IO_FIRMWARE_AVAILABLE)
   set_property(TEST test_cell_on_rig APPEND PROPERTY ENVIRONMENT
     "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/io/lsan-simavr.supp")
 endif()
+if(TARGET deltapick_headless AND DELTAPICK_IO_FIRMWARE_AVAILABLE)
+  # Manual operation (jog, checked moves, valve and conveyor by hand) on the virtual cell.
+  deltapick_add_test(NAME test_cell_manual SOURCES test_cell_manual.cpp LIBS deltapick::headless LABELS integration TIMEOUT 120)
+  add_dependencies(test_cell_manual io_board_firmware)
+  set_property(TEST test_cell_manual APPEND PROPERTY ENVIRONMENT
+    "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/io/lsan-simavr.supp")
+endif()

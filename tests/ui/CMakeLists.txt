@@ -53,3 +53,10 @@ if(DELTAPICK_IO_FIRMWARE_AVAILABLE)
   set_tests_properties(app_screenshot_cell PROPERTIES LABELS "gui" TIMEOUT 90
     ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/app-data;LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/io/lsan-simavr.supp")
 endif()
+
+# Tests of the panels in their own folders (tests/ui/<part>/CMakeLists.txt).
+foreach(part jog teach plots settings alarms calibration cell_scene i18n)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
+    add_subdirectory(${part})
+  endif()
+endforeach()

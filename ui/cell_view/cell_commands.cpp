@@ -7,7 +7,7 @@ using cell::CellState;
 CellCommands CellCommands::forState(CellState state)
 {
     CellCommands c;
-    c.start = state == CellState::Stopped;
+    c.start = state == CellState::Stopped || state == CellState::Manual;
     c.pause = state == CellState::Running;
     c.resume = state == CellState::Paused;
     c.stop = state != CellState::Stopped && state != CellState::Stopping;

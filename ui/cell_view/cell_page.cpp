@@ -169,6 +169,7 @@ bool CellPage::openCell()
     m_readoutTimer.start();
     refreshReadouts();
     emit cellStateChanged(m_vc->cell()->state(), tr("press Start to run the cell"));
+    emit cellOpened(m_vc.get());
     return true;
 }
 
@@ -204,6 +205,7 @@ void CellPage::closeCell()
     m_pending.reset();
     if (!m_vc)
         return;
+    emit cellClosing();
     QElapsedTimer t;
     t.start();
     // Everything the page connected dies with the devices: no signal reaches it half-closed.

@@ -96,6 +96,10 @@ signals:
     void cellStateChanged(deltapick::cell::CellState state, const QString &reason);
     /// There is no cell to command: connecting, closed, or opening failed (`why`).
     void cellUnavailable(const QString &why);
+    /// The virtual cell is open and wired (the other panels attach to it now) …
+    void cellOpened(deltapick::headless::VirtualCell *cell);
+    /// … and is about to close (detach now; the pointer dies after this returns).
+    void cellClosing();
 
 protected:
     void showEvent(QShowEvent *event) override;
