@@ -382,7 +382,9 @@ void CellController::advanceRecovery()
         return;
     }
     if (m_motionState == MotionState::Connected) {
-        if (m_startStep <= 1) {
+        // Also after a fault reset (step 3): an e-stop leaves the drives disabled, and a reset that
+        // overtook the e-stop's own state report must not leave them so.
+        if (m_startStep != 2) {
             const bool referenced = m_referenced;
             const kinematics::Pose home = m_config.homePose;
             m_dev.motion->invoke([referenced, home](control::MotionController &c) {
@@ -395,7 +397,7 @@ void CellController::advanceRecovery()
         return;
     }
     if (m_motionState == MotionState::Fault || m_motionState == MotionState::EStop) {
-        if (m_startStep < 3) {
+        if (m_startStep != 3) {
             m_dev.motion->invoke([](control::MotionController &c) { c.resetFault(); });
             m_startStep = 3;
         }
@@ -404,10 +406,14 @@ void CellController::advanceRecovery()
     if (m_motionState != MotionState::Enabled)
         return;
     if (m_startStep < 4) {
-        kinematics::Pose up = measuredPose();
-        up.z += m_config.safeLift;
-        m_lastTarget = measuredPose();
-        moveTo(up);
+        const kinematics::Pose here = measuredPose();
+        m_lastTarget = here;
+        // Up by safeLift, but never above the safe height (safeLift over the wait pose): recovering
+        // again and again must not climb into the joint limits.
+        kinematics::Pose up = here;
+        up.z = std::max(here.z, std::min(here.z + m_config.safeLift, m_config.waitPose.z + m_config.safeLift));
+        if (up.z > here.z + 1e-4 && m_planner.envelope().contains(up))
+            moveTo(up);
         m_startStep = 4;
         return;
     }

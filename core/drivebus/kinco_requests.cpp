@@ -13,7 +13,7 @@ namespace {
 QModbusDataUnit readUnit(RegisterId id)
 {
     const auto &info = kinco::registerInfo(id);
-    return QModbusDataUnit(QModbusDataUnit::HoldingRegisters, int(info.address), qsizetype(info.words));
+    return QModbusDataUnit(QModbusDataUnit::HoldingRegisters, int(info.address), quint16(info.words));
 }
 
 QModbusDataUnit writeWord(RegisterId id, std::uint16_t value)

@@ -16,3 +16,9 @@ if(TARGET deltapick_headless AND DELTAPICK_IO_FIRMWARE_AVAILABLE)
   set_property(TEST test_cell_manual APPEND PROPERTY ENVIRONMENT
     "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/io/lsan-simavr.supp")
 endif()
+if(TARGET deltapick_headless AND DELTAPICK_IO_FIRMWARE_AVAILABLE)
+  deltapick_add_test(NAME test_cell_recovery SOURCES test_cell_recovery.cpp LIBS deltapick::headless LABELS integration TIMEOUT 120)
+  add_dependencies(test_cell_recovery io_board_firmware)
+  set_property(TEST test_cell_recovery APPEND PROPERTY ENVIRONMENT
+    "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/io/lsan-simavr.supp")
+endif()
