@@ -207,6 +207,7 @@ void CellController::fault(const QString &source, const QString &message, bool e
     if (m_motion == Motion::Manual)
         emit manualMoveFinished(false, message);
     m_motion = Motion::None;
+    m_currentTrajectory.reset();
     m_recovering = false;
     m_enteringManual = false;
     m_manualValve = false;
@@ -451,6 +452,8 @@ void CellController::moveTo(const kinematics::Pose &target)
     auto shared = std::make_shared<const motion::GoalPostTrajectory>(std::move(trajectory).value());
     m_motion = Motion::Move;
     m_lastTarget = target;
+    m_currentTrajectory = shared;
+    m_currentTrajectoryStart = vision::steadyNow();
     m_dev.motion->invoke([shared](control::MotionController &c) { c.runTrajectory(shared); });
 }
 

@@ -26,6 +26,7 @@
 #include "core/control/motion_types.h"
 #include "core/io/io_types.h"
 #include "core/kinematics/delta_kinematics.h"
+#include "core/motion/trajectory.h"
 #include "core/vision/capture_worker.h"
 #include "core/vision/vision_worker.h"
 
@@ -83,6 +84,15 @@ public:
     /// Whether jog, manual moves, the manual valve and conveyor are accepted now (state Manual, no
     /// move of the cell's own under way).
     [[nodiscard]] bool manualAllowed() const;
+    /// The trajectory the robot is running for the cell (pick cycle, set-up or manual move), with its
+    /// steady-clock start [s]; null when none (the robot view draws it).
+    [[nodiscard]] std::shared_ptr<const motion::Trajectory> currentTrajectory() const { return m_currentTrajectory; }
+    [[nodiscard]] double currentTrajectoryStart() const { return m_currentTrajectoryStart; }
+    /// The track being picked, if a pick is under way.
+    [[nodiscard]] std::optional<int> activeTrackId() const
+    {
+        return m_active ? std::optional<int>(m_active->trackId) : std::nullopt;
+    }
     /// The last measured tool pose (asks the motion thread; blocks for at most one event loop turn).
     [[nodiscard]] kinematics::Pose currentPose() const { return measuredPose(); }
 
@@ -165,6 +175,8 @@ private:
     void setValve(bool open);
     void setConveyor(double speed);
     [[nodiscard]] kinematics::Pose measuredPose() const;
+    /// The motion controller's hold pose (where the next trajectory must start).
+    [[nodiscard]] kinematics::Pose holdPose() const;
     [[nodiscard]] double beltSpeedMeasured() const;
     [[nodiscard]] Eigen::Vector3d beltVelocityRobot() const;
     [[nodiscard]] const Bin &binFor(int classIndex) const;
@@ -203,6 +215,8 @@ private:
     bool m_manualValve = false;
     double m_cameraBadSince = 0.0;      ///< the capture reported lost / frozen since then (0 = fine)
     QString m_cameraProblem;
+    std::shared_ptr<const motion::Trajectory> m_currentTrajectory;
+    double m_currentTrajectoryStart = 0.0;
 };
 
 } // namespace deltapick::cell

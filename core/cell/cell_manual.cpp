@@ -155,7 +155,9 @@ void CellController::moveToPose(const kinematics::Pose &target, double speedFrac
         return refuse(QStringLiteral("move refused: %1").arg(QString::fromStdString(ik.message())));
 
     motion::GoalPostSpec spec;
-    spec.start = measuredPose();
+    // From the pose the controller holds, not the measured one: right after a move or a jog the robot
+    // is still settling, and a trajectory must start at the set-point.
+    spec.start = holdPose();
     spec.end = target;
     spec.liftHeight = 0.0; // rise to the higher of the two heights first, then across, then down
     spec.overlap = 0.0;
@@ -171,10 +173,21 @@ void CellController::moveToPose(const kinematics::Pose &target, double speedFrac
     auto shared = std::make_shared<const motion::GoalPostTrajectory>(std::move(trajectory).value());
     m_motion = Motion::Manual;
     m_lastTarget = target;
+    m_currentTrajectory = shared;
+    m_currentTrajectoryStart = vision::steadyNow();
     qCInfo(lcCell).noquote() << QStringLiteral("manual move to (%1, %2, %3) mm, φ %4 rad in %5 s")
                                     .arg(target.x * 1e3, 0, 'f', 1).arg(target.y * 1e3, 0, 'f', 1).arg(target.z * 1e3, 0, 'f', 1)
                                     .arg(target.phi, 0, 'f', 3).arg(duration, 0, 'f', 2);
     m_dev.motion->invoke([shared](control::MotionController &c) { c.runTrajectory(shared); });
+}
+
+kinematics::Pose CellController::holdPose() const
+{
+    kinematics::Pose pose = m_lastTarget;
+    if (m_dev.motion && m_dev.motion->controller())
+        QMetaObject::invokeMethod(m_dev.motion->controller(), [&pose, c = m_dev.motion->controller()] { pose = c->holdPose(); },
+                                  Qt::BlockingQueuedConnection);
+    return pose;
 }
 
 void CellController::stopManualMotion()

@@ -147,6 +147,8 @@ bool CellController::commandPick(int trackId, double now)
     m_lastTarget = bin.place;
     ++m_counters.commanded;
     std::shared_ptr<const motion::Trajectory> trajectory = plan.trajectory;
+    m_currentTrajectory = trajectory;
+    m_currentTrajectoryStart = startAt;
     m_dev.motion->invoke([trajectory, startAt](control::MotionController &c) { c.runTrajectory(trajectory, startAt); });
     // Valve timing on the steady clock, cancelled by a newer generation (fault, abort).
     const std::uint64_t generation = ++m_pickGeneration;
@@ -167,6 +169,7 @@ void CellController::onTrajectoryFinished(bool completed, const QString &message
 {
     const Motion kind = m_motion;
     m_motion = Motion::None;
+    m_currentTrajectory.reset();
     if (kind == Motion::Pick) {
         finishPick(completed, message);
     } else if (kind == Motion::Manual) {

@@ -360,6 +360,12 @@ bool MotionController::desiredJoint(int joint, double t, double &q) const
     return true;
 }
 
+kinematics::Pose MotionController::holdPose() const
+{
+    const kinematics::FkResult fk = m_kin.forward(m_hold, m_pose);
+    return fk.ok() ? fk.pose : m_pose;
+}
+
 void MotionController::advanceJog(double period)
 {
     if (now() > m_jogDeadline) {

@@ -54,6 +54,9 @@ public:
     /// Last measured joints and their FK pose (valid once connected).
     [[nodiscard]] kinematics::JointVector measuredJoints() const { return m_q; }
     [[nodiscard]] kinematics::Pose measuredPose() const { return m_pose; }
+    /// The pose the controller holds when idle (FK of its joint set-point): where a new trajectory must
+    /// start. Differs from measuredPose() by the settling error right after a move or a jog.
+    [[nodiscard]] kinematics::Pose holdPose() const;
 
 public slots:
     void connectDrives();

@@ -117,6 +117,20 @@ private slots:
         QTRY_VERIFY_WITH_TIMEOUT((truePose(*m_cell).position() - target.position()).norm() < 0.001, 3000);
         const kinematics::Pose reached = truePose(*m_cell);
         QVERIFY2(std::abs(reached.phi - target.phi) < 0.01, qPrintable(QStringLiteral("φ %1 for %2").arg(reached.phi).arg(target.phi)));
+        // Back to back, without waiting for the robot to settle: the next move starts at the set-point
+        // the controller holds (from the measured pose it was refused, "starts 0.032 rad away", on a
+        // loaded PC).
+        kinematics::Pose back = target;
+        back.x -= 0.03;
+        c->moveToPose(back, 1.0);
+        kinematics::Pose again = back;
+        again.y += 0.02;
+        QVERIFY(finished.wait(10000));
+        QVERIFY2(finished.last().at(0).toBool(), qPrintable(finished.last().at(1).toString()));
+        c->moveToPose(again, 1.0);
+        QVERIFY(finished.wait(10000));
+        QVERIFY2(finished.last().at(0).toBool(), qPrintable(finished.last().at(1).toString()));
+        QTRY_VERIFY_WITH_TIMEOUT((truePose(*m_cell).position() - again.position()).norm() < 0.001, 3000);
 
         // Out of the workspace and NaN: refused before anything moves.
         const kinematics::Pose here = truePose(*m_cell);
