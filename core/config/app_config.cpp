@@ -132,8 +132,12 @@ ConfigLoadResult configFromJson(const QByteArray &json)
     const QJsonArray buses = root.array("driveBuses", &hasBuses);
     if (hasBuses)
         readDriveBuses(buses, QStringLiteral("driveBuses"), c.buses, errors, warnings);
+    readControllerSection(root, c.gains, errors, warnings);
+    readCameraSection(root, c.camera, errors, warnings);
+    readVisionSection(root, c.detectorParamsFile, errors, warnings);
     root.reportUnknown({QStringLiteral("version"), QStringLiteral("geometry"), QStringLiteral("limits"),
-                        QStringLiteral("driveTrain"), QStringLiteral("driveBuses")},
+                        QStringLiteral("driveTrain"), QStringLiteral("driveBuses"), QStringLiteral("controller"),
+                        QStringLiteral("camera"), QStringLiteral("vision")},
                        warnings);
     if (errors.isEmpty()) {
         if (const auto e = kinematics::validate(c.geometry))
@@ -186,6 +190,9 @@ QByteArray configToJson(const AppConfig &c)
         {QStringLiteral("limits"), limits},
         {QStringLiteral("driveTrain"), driveTrain},
         {QStringLiteral("driveBuses"), driveBusesToJson(c.buses)},
+        {QStringLiteral("controller"), controllerToJson(c.gains)},
+        {QStringLiteral("camera"), cameraToJson(c.camera)},
+        {QStringLiteral("vision"), visionToJson(c.detectorParamsFile)},
     };
     return QJsonDocument(top).toJson(QJsonDocument::Indented);
 }

@@ -6,11 +6,13 @@
 /// documented defaults, so a broken file can never produce a half-configured robot. Saving is atomic
 /// (QSaveFile). The format is described field by field in docs/configuration.md.
 ///
-/// Versions: 1 = geometry, limits, driveTrain; 2 adds driveBuses. Older files load through
+/// Versions: 1 = geometry, limits, driveTrain; 2 adds driveBuses and the optional sections
+/// "controller", "camera" and "vision" (device_sections.h; missing = defaults). Older files load through
 /// migrateConfig(); the first save over a file of another version first copies it to
 /// backupPathFor(path, itsVersion).
 
 #include "core/config/bus_config_json.h"
+#include "core/config/device_sections.h"
 #include "core/drivebus/bus_config.h"
 #include "core/kinematics/geometry.h"
 #include "core/motion/limits.h"
@@ -30,6 +32,11 @@ struct AppConfig
     kinematics::DeltaGeometry geometry;
     motion::DriveTrain driveTrain;
     QVector<drivebus::DriveBusConfig> buses = defaultDriveBuses(); ///< the drive buses and their drives
+    control::ControllerGains gains;  ///< the joint controller ("controller" section)
+    CameraConfig camera;             ///< the camera the vision thread opens ("camera" section)
+    /// The detector's colour classes (vision/detector_params_io format), absolute or relative to the
+    /// configuration file's folder (resolveDetectorParamsPath()); "vision.detectorParams".
+    QString detectorParamsFile = defaultDetectorParamsFile();
 };
 
 struct ConfigLoadResult

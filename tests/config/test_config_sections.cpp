@@ -1,0 +1,104 @@
+// The optional sections of format version 2: controller gains, camera and the colour-class file. A
+// file without them loads with the defaults; each one round-trips; a bad field is named with its value.
+#include "core/config/app_config.h"
+
+#include <QDir>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QTest>
+
+using namespace deltapick::config;
+using deltapick::control::ControlLaw;
+
+class TestConfigSections : public QObject
+{
+    Q_OBJECT
+
+private:
+    static QJsonObject defaultsTop() { return QJsonDocument::fromJson(configToJson(defaultConfig())).object(); }
+
+    static QByteArray withField(const char *section, const char *key, const QJsonValue &value)
+    {
+        QJsonObject top = defaultsTop();
+        QJsonObject s = top.value(QLatin1String(section)).toObject();
+        s.insert(QLatin1String(key), value);
+        top.insert(QLatin1String(section), s);
+        return QJsonDocument(top).toJson();
+    }
+
+private slots:
+    void fileWithoutSections_takesDefaults()
+    {
+        QJsonObject top = defaultsTop();
+        top.remove(QStringLiteral("controller"));
+        top.remove(QStringLiteral("camera"));
+        top.remove(QStringLiteral("vision"));
+        const ConfigLoadResult r = configFromJson(QJsonDocument(top).toJson());
+        QVERIFY2(r.ok, qPrintable(r.errors.join(QLatin1Char('\n'))));
+        QVERIFY(r.errors.isEmpty());
+        QCOMPARE(r.config.gains.kp, deltapick::control::ControllerGains{}.kp);
+        QCOMPARE(r.config.camera.width, 1280);
+        QCOMPARE(r.config.detectorParamsFile, defaultDetectorParamsFile());
+    }
+
+    void editedSections_roundTrip()
+    {
+        AppConfig c = defaultConfig();
+        c.gains.law = ControlLaw::PdFiltered;
+        c.gains.kp = 12.5;
+        c.gains.delayCycles = 2;
+        c.camera.devicePath = QStringLiteral("/dev/video2");
+        c.camera.width = 640;
+        c.camera.height = 480;
+        c.camera.fps = 60.0;
+        c.detectorParamsFile = QStringLiteral("colours/cell3.json");
+        const ConfigLoadResult r = configFromJson(configToJson(c));
+        QVERIFY2(r.ok, qPrintable(r.errors.join(QLatin1Char('\n'))));
+        QCOMPARE(r.config.gains.law, ControlLaw::PdFiltered);
+        QCOMPARE(r.config.gains.kp, 12.5);
+        QCOMPARE(r.config.gains.delayCycles, 2);
+        QCOMPARE(r.config.camera.devicePath, QStringLiteral("/dev/video2"));
+        QCOMPARE(r.config.camera.height, 480);
+        QCOMPARE(r.config.camera.fps, 60.0);
+        QCOMPARE(r.config.detectorParamsFile, QStringLiteral("colours/cell3.json"));
+    }
+
+    void badField_isNamed_data()
+    {
+        QTest::addColumn<QByteArray>("json");
+        QTest::addColumn<QString>("expected");
+        QTest::newRow("negative kp") << withField("controller", "kp", -1.0) << QStringLiteral("controller.kp = -1: must be in");
+        QTest::newRow("law") << withField("controller", "law", QStringLiteral("fuzzy"))
+                             << QStringLiteral("controller.law = \"fuzzy\": must be one of");
+        QTest::newRow("delay") << withField("controller", "delayCycles", 7)
+                               << QStringLiteral("controller.delayCycles = 7: must be a whole number from 0 to 3");
+        QTest::newRow("fps") << withField("camera", "fps", 0) << QStringLiteral("camera.fps = 0: must be in (0, 1000]");
+        QTest::newRow("half resolution") << withField("camera", "height", 0)
+                                         << QStringLiteral("camera.height = 0: width and height are both 0");
+        QTest::newRow("index") << withField("camera", "deviceIndex", -1)
+                               << QStringLiteral("camera.deviceIndex = -1: must be a whole number from 0 to 63");
+        QTest::newRow("params file") << withField("vision", "detectorParams", QStringLiteral(" "))
+                                     << QStringLiteral("vision.detectorParams = \" \": must name");
+    }
+
+    void badField_isNamed()
+    {
+        QFETCH(QByteArray, json);
+        QFETCH(QString, expected);
+        const ConfigLoadResult r = configFromJson(json);
+        QVERIFY(!r.ok);
+        QVERIFY2(r.errors.value(0).startsWith(expected), qPrintable(r.errors.join(QLatin1Char('\n'))));
+    }
+
+    void detectorParamsPath_isRelativeToTheConfigFolder()
+    {
+        QCOMPARE(resolveDetectorParamsPath(QStringLiteral("/etc/deltapick/cell.json"), QStringLiteral("colours.json")),
+                 QStringLiteral("/etc/deltapick/colours.json"));
+        QCOMPARE(resolveDetectorParamsPath(QStringLiteral("/etc/deltapick/cell.json"), QStringLiteral("/srv/c.json")),
+                 QStringLiteral("/srv/c.json"));
+        QCOMPARE(resolveDetectorParamsPath(QString(), QStringLiteral("c.json")), QDir::current().filePath(QStringLiteral("c.json")));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestConfigSections)
+#include "test_config_sections.moc"
