@@ -92,6 +92,12 @@ public:
     /// Alarms of @p runId (0 = all, including those outside runs), newest first, at most @p limit
     /// (≤ 0 = no limit), optionally only those not yet acknowledged.
     QVector<AlarmRecord> alarms(qint64 runId, int limit, bool unacknowledgedOnly) const;
+    /// Same as alarms(), but tells a failure from an empty result: appends to @p out and returns true,
+    /// or returns false with lastError() set (nothing appended).
+    bool readAlarms(qint64 runId, int limit, bool unacknowledgedOnly, QVector<AlarmRecord> *out) const;
+    /// Number of alarms of @p runId (0 = all, including those outside runs) not yet acknowledged;
+    /// −1 on failure, with lastError() set.
+    qint64 unacknowledgedAlarmCount(qint64 runId) const;
     /// Parts of @p runId (0 = all runs) in recording order.
     QVector<PartRecord> parts(qint64 runId) const;
     /// State changes of @p runId (0 = all) in time order.

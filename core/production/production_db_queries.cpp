@@ -110,6 +110,32 @@ QVector<AlarmRecord> ProductionDb::alarms(qint64 runId, int limit, bool unacknow
     return out;
 }
 
+bool ProductionDb::readAlarms(qint64 runId, int limit, bool unacknowledgedOnly, QVector<AlarmRecord> *out) const
+{
+    QVector<AlarmRecord> records;
+    if (!queryAlarms(runId, limit, unacknowledgedOnly, true, &records))
+        return false;
+    out->append(records);
+    return true;
+}
+
+qint64 ProductionDb::unacknowledgedAlarmCount(qint64 runId) const
+{
+    const QString what = QStringLiteral("counting the unacknowledged alarms of run %1").arg(runId);
+    if (!requireOpen(what))
+        return -1;
+    QSqlQuery q(m_db);
+    q.setForwardOnly(true);
+    q.prepare(QStringLiteral("SELECT count(*) FROM alarms WHERE acknowledged = 0") + runFilter(runId, "AND"));
+    if (runId != 0)
+        q.addBindValue(runId);
+    if (!q.exec() || !q.next()) {
+        queryFailed(what, q.lastError());
+        return -1;
+    }
+    return q.value(0).toLongLong();
+}
+
 QVector<PartRecord> ProductionDb::parts(qint64 runId) const
 {
     QVector<PartRecord> out;
