@@ -1,6 +1,5 @@
 #include "core/rig/camera/rig_calibration.h"
 
-#include "core/vision/calibration/virtual_calibration.h"
 #include "core/vision/scene_renderer.h"
 
 #include <QCryptographicHash>
@@ -43,15 +42,15 @@ bool boardInView(const vision::CameraModel &camera, const vision::ChessboardTarg
     return true;
 }
 
-QString settingsProblem(const CellParams &cell, const CommissioningSettings &s)
+QString settingsProblem(const CellParams &cell, const CommissioningSettings &s, int minViews)
 {
     const ConveyorEncoderParams &encoder = cell.conveyor.encoder;
     if (!encoder.fitted)
         return QStringLiteral("cell.conveyor.encoder.fitted is false: the registration carries marks by encoder counts");
     if (!std::isfinite(encoder.countsPerMetre) || encoder.countsPerMetre <= 0.0)
         return QStringLiteral("cell.conveyor.encoder.countsPerMetre = %1: must be finite and > 0").arg(encoder.countsPerMetre);
-    if (s.intrinsicsViews < 10 || s.intrinsicsViews > 60)
-        return QStringLiteral("intrinsicsViews = %1: must be 10..60").arg(s.intrinsicsViews);
+    if (s.intrinsicsViews < minViews || s.intrinsicsViews > 60)
+        return QStringLiteral("intrinsicsViews = %1: must be %2..60").arg(s.intrinsicsViews).arg(minViews);
     for (const auto *b : {&s.handBoard, &s.beltBoard})
         if (b->innerCorners.width < 4 || b->innerCorners.height < 3 || !(b->squareSize > 0.0) || !std::isfinite(b->squareSize))
             return QStringLiteral("chessboard %1×%2 corners, square %3 m: needs ≥ 4×3 corners and a square > 0")
@@ -107,6 +106,172 @@ QString cameraConfigHash(const RigCameraSettings &camera)
     return QStringLiteral("rigcam-%1x%2-%3").arg(m.imageSize.width).arg(m.imageSize.height).arg(QString::fromLatin1(digest));
 }
 
+CommissioningPlan planCommissioning(const CellParams &cell, const RigCameraSettings &camera,
+                                    const CommissioningSettings &settings)
+{
+    CommissioningPlan plan;
+    if (const QStringList problems = validateRigCameraSettings(camera); !problems.isEmpty()) {
+        plan.error = QStringLiteral("camera: %1").arg(problems.join(QStringLiteral("; ")));
+        return plan;
+    }
+    if (const QString problem = settingsProblem(cell, settings, 0); !problem.isEmpty()) {
+        plan.error = problem;
+        return plan;
+    }
+    // The board goes where the optical axis meets the belt, the two shots straddling it.
+    const vision::CameraModel &truth = camera.camera;
+    const cv::Point3d middle = truth.pixelToPlane({truth.cameraMatrix(0, 2), truth.cameraMatrix(1, 2)}, 0.0);
+    vision::VirtualCalibrationSettings &vs = plan.boards;
+    vs.handBoard = settings.handBoard;
+    vs.views = settings.intrinsicsViews;
+    vs.beltBoard = settings.beltBoard;
+    vs.beltBoardCentre = {middle.x - 0.5 * settings.travel, middle.y};
+    vs.beltBoardYaw = settings.beltBoardYaw;
+    vs.travel = settings.travel;
+    vs.scale = 1.0 / cell.conveyor.encoder.countsPerMetre;
+    const vision::ChessboardTarget board =
+        vision::boardOnBelt(vs.beltBoard, vs.beltBoardCentre.x, vs.beltBoardCentre.y, vs.beltBoardYaw);
+    const vision::ChessboardTarget moved =
+        vision::boardOnBelt(vs.beltBoard, vs.beltBoardCentre.x + vs.travel, vs.beltBoardCentre.y, vs.beltBoardYaw);
+    if (!boardInView(truth, board) || !boardInView(truth, moved)) {
+        plan.error = QStringLiteral("the belt board (%1×%2 corners, %3 mm squares) does not fit the camera view at both "
+                                    "shots %4 m apart: use a smaller board or less travel")
+                         .arg(vs.beltBoard.innerCorners.width).arg(vs.beltBoard.innerCorners.height)
+                         .arg(vs.beltBoard.squareSize * 1e3).arg(vs.travel);
+        return plan;
+    }
+    plan.ok = true;
+    return plan;
+}
+
+RegistrationTouches simulateRegistrationTouches(const CellParams &cell, const RigCameraSettings &camera,
+                                                const vision::VirtualCalibrationSettings &vs,
+                                                const vision::BeltPlaneCalibration &plane,
+                                                const vision::BeltMapping &mapping, std::uint64_t seed,
+                                                const CommissioningSettings &settings)
+{
+    RegistrationTouches touches;
+    const BeltGeometry &belt = cell.conveyor.geometry;
+    const double trueScale = vs.scale;
+    const vision::ChessboardTarget board =
+        vision::boardOnBelt(vs.beltBoard, vs.beltBoardCentre.x, vs.beltBoardCentre.y, vs.beltBoardYaw);
+    // Which detected corner is which physical corner: the nearest true corner's image.
+    const std::vector<cv::Point3f> objects = board.objectPoints();
+    std::vector<cv::Point3d> trueCorners;
+    for (const cv::Point3f &o : objects)
+        trueCorners.push_back(board.toBelt(cv::Point3d(o.x, o.y, o.z)));
+    const std::vector<cv::Point2d> trueImages = camera.camera.project(trueCorners);
+    std::vector<int> detectedOf(trueCorners.size(), -1);
+    for (std::size_t i = 0; i < plane.imagePoints.size(); ++i) {
+        const cv::Point2d px(plane.imagePoints[i]);
+        std::size_t best = 0;
+        for (std::size_t j = 1; j < trueImages.size(); ++j)
+            if (cv::norm(trueImages[j] - px) < cv::norm(trueImages[best] - px))
+                best = j;
+        if (cv::norm(trueImages[best] - px) < 1.5)
+            detectedOf[best] = int(i);
+    }
+    const Vec3 axis = belt.toBelt(Vec3::Zero());
+    const std::array<double, 2> stopX{axis.x() - settings.stopOffset, axis.x() + settings.stopOffset};
+    std::mt19937_64 rng(seed ^ 0x7265676973746572ULL); // "register"
+    const std::array<Mark, 8> plan = touchPlan(vs.beltBoard.innerCorners);
+    for (std::size_t k = 0; k < plan.size(); ++k) {
+        const Mark &m = plan[k];
+        const std::size_t index = std::size_t(m.row * vs.beltBoard.innerCorners.width + m.col);
+        if (index >= detectedOf.size() || detectedOf[index] < 0) {
+            touches.error = QStringLiteral("board corner (%1, %2) was not located in the belt-plane image").arg(m.col).arg(m.row);
+            return touches;
+        }
+        const double deltaE = std::round((stopX[std::size_t(m.stop)] - vs.beltBoardCentre.x) / trueScale);
+        const Vec3 truePoint(trueCorners[index].x + trueScale * deltaE, trueCorners[index].y, trueCorners[index].z);
+        if (!belt.overBelt(truePoint) || std::abs(truePoint.x() - axis.x()) > 0.25 || std::abs(truePoint.y() - axis.y()) > 0.1) {
+            touches.error = QStringLiteral("mark (%1, %2) carried %3 counts lands at belt (%4, %5) m, outside the robot's reach "
+                                           "(±0.25 m along and ±0.1 m across the belt from the robot axis at x = %6 m)")
+                                .arg(m.col).arg(m.row).arg(deltaE, 0, 'f', 0).arg(truePoint.x(), 0, 'f', 3)
+                                .arg(truePoint.y(), 0, 'f', 3).arg(axis.x(), 0, 'f', 3);
+            return touches;
+        }
+        const cv::Point2d located = mapping.pixelToBelt(cv::Point2d(plane.imagePoints[std::size_t(detectedOf[index])]), 0.0);
+        vision::PointPair pair;
+        pair.belt = Eigen::Vector3d(located.x + mapping.conveyorScale() * deltaE, located.y, 0.0);
+        pair.robot = belt.toRobot(truePoint);
+        for (int a = 0; a < 3; ++a)
+            pair.robot[a] += settings.touchNoise * standardNormal(rng);
+        (k < 5 ? touches.fit : touches.validation).push_back(pair);
+    }
+    touches.ok = true;
+    return touches;
+}
+
+EndToEndCheck checkEndToEnd(const CellParams &cell, const RigCameraSettings &camera, const vision::BeltMapping &mapping,
+                            const vision::RegistrationCalibration &registration, std::uint64_t seed,
+                            const CommissioningSettings &settings, double maxError)
+{
+    EndToEndCheck check;
+    const CommissioningPlan plan = planCommissioning(cell, camera, settings);
+    if (!plan.ok) {
+        check.error = plan.error;
+        return check;
+    }
+    if (!std::isfinite(maxError) || maxError <= 0.0) {
+        check.error = QStringLiteral("maxError = %1 m: must be > 0").arg(maxError);
+        return check;
+    }
+    const vision::CameraModel &truth = camera.camera;
+    const BeltGeometry &belt = cell.conveyor.geometry;
+    const cv::Point3d middle = truth.pixelToPlane({truth.cameraMatrix(0, 2), truth.cameraMatrix(1, 2)}, 0.0);
+    const vision::ChessboardTarget board = vision::boardOnBelt(plan.boards.beltBoard, middle.x, middle.y, -plan.boards.beltBoardYaw);
+    if (!boardInView(truth, board)) {
+        check.error = QStringLiteral("the belt board does not fit the camera view under the optical axis");
+        return check;
+    }
+    const double trueScale = plan.boards.scale;
+    const Vec3 axis = belt.toBelt(Vec3::Zero());
+    check.deltaCounts = std::round((axis.x() - middle.x) / trueScale);
+    if (check.deltaCounts < 0.0) {
+        check.error = QStringLiteral("the robot's axis (belt x = %1 m) is upstream of the camera's view (x = %2 m)")
+                          .arg(axis.x(), 0, 'f', 3).arg(middle.x, 0, 'f', 3);
+        return check;
+    }
+    vision::RenderScene scene;
+    scene.noiseSigma = 1.5;
+    const cv::Mat image = vision::SceneRenderer(truth).render(scene, seed + 3, board);
+    const vision::CornerDetection found = vision::findChessboard(image, plan.boards.beltBoard);
+    if (!found.found) {
+        check.error = QStringLiteral("end-to-end board not found: %1").arg(found.error);
+        return check;
+    }
+    std::vector<cv::Point3d> trueCorners;
+    for (const cv::Point3f &o : board.objectPoints())
+        trueCorners.push_back(board.toBelt(cv::Point3d(o.x, o.y, o.z)));
+    const std::vector<cv::Point2d> trueImages = truth.project(trueCorners);
+    std::vector<double> errors;
+    for (const cv::Point2f &corner : found.corners) {
+        const cv::Point2d px(corner);
+        std::size_t best = 0;
+        for (std::size_t j = 1; j < trueImages.size(); ++j)
+            if (cv::norm(trueImages[j] - px) < cv::norm(trueImages[best] - px))
+                best = j;
+        const cv::Point2d located = mapping.pixelToBelt(px, 0.0);
+        const Eigen::Vector3d predicted =
+            registration.robotFromBelt * Eigen::Vector3d(located.x + mapping.conveyorScale() * check.deltaCounts, located.y, 0.0);
+        const Vec3 actual = belt.toRobot(Vec3(trueCorners[best].x + trueScale * check.deltaCounts, trueCorners[best].y,
+                                              trueCorners[best].z));
+        errors.push_back((predicted - actual).norm());
+    }
+    const vision::ValidationReport report = vision::ValidationReport::fromErrors(errors);
+    check.points = report.count;
+    check.rmsMm = report.rms * 1e3;
+    check.maxMm = report.max * 1e3;
+    if (report.max > maxError) {
+        check.error = QStringLiteral("a corner is %1 mm off at the robot's axis, more than the %2 mm limit")
+                          .arg(check.maxMm, 0, 'f', 2).arg(maxError * 1e3, 0, 'f', 2);
+        return check;
+    }
+    check.ok = true;
+    return check;
+}
+
 RigCalibrationResult commissionVirtualCell(const CellParams &cell, const RigCameraSettings &camera,
                                            const QString &storeDirectory, std::uint64_t seed,
                                            const CommissioningSettings &settings)
@@ -123,38 +288,19 @@ RigCalibrationResult commissionVirtualCell(const CellParams &cell, const RigCame
     };
     if (const QStringList problems = validateRigCameraSettings(camera); !problems.isEmpty())
         return fail(QStringLiteral("camera: %1").arg(problems.join(QStringLiteral("; "))));
-    if (const QString problem = settingsProblem(cell, settings); !problem.isEmpty())
+    if (const QString problem = settingsProblem(cell, settings, 10); !problem.isEmpty())
         return fail(problem);
     if (storeDirectory.isEmpty())
         return fail(QStringLiteral("storeDirectory is empty"));
     if (!QDir().mkpath(storeDirectory))
         return fail(QStringLiteral("storeDirectory %1 cannot be created").arg(storeDirectory));
 
-    const BeltGeometry &belt = cell.conveyor.geometry;
-    const double trueScale = 1.0 / cell.conveyor.encoder.countsPerMetre;
-    const vision::CameraModel &truth = camera.camera;
-    const vision::SceneRenderer renderer(truth);
-
-    // Steps 1-3. The board goes where the optical axis meets the belt, the two shots straddling it.
-    const cv::Point3d middle = truth.pixelToPlane({truth.cameraMatrix(0, 2), truth.cameraMatrix(1, 2)}, 0.0);
-    vision::VirtualCalibrationSettings vs;
-    vs.handBoard = settings.handBoard;
-    vs.views = settings.intrinsicsViews;
-    vs.beltBoard = settings.beltBoard;
-    vs.beltBoardCentre = {middle.x - 0.5 * settings.travel, middle.y};
-    vs.beltBoardYaw = settings.beltBoardYaw;
-    vs.travel = settings.travel;
-    vs.scale = trueScale;
-    const vision::ChessboardTarget board =
-        vision::boardOnBelt(vs.beltBoard, vs.beltBoardCentre.x, vs.beltBoardCentre.y, vs.beltBoardYaw);
-    const vision::ChessboardTarget moved =
-        vision::boardOnBelt(vs.beltBoard, vs.beltBoardCentre.x + vs.travel, vs.beltBoardCentre.y, vs.beltBoardYaw);
-    if (!boardInView(truth, board) || !boardInView(truth, moved))
-        return fail(QStringLiteral("the belt board (%1×%2 corners, %3 mm squares) does not fit the camera view at both "
-                                   "shots %4 m apart: use a smaller board or less travel")
-                        .arg(vs.beltBoard.innerCorners.width).arg(vs.beltBoard.innerCorners.height)
-                        .arg(vs.beltBoard.squareSize * 1e3).arg(vs.travel));
-    const vision::VirtualCalibration chain = vision::calibrateVirtualRig(renderer, seed, vs);
+    // Steps 1-3.
+    const CommissioningPlan plan = planCommissioning(cell, camera, settings);
+    if (!plan.ok)
+        return fail(plan.error);
+    const vision::SceneRenderer renderer(camera.camera);
+    const vision::VirtualCalibration chain = vision::calibrateVirtualRig(renderer, seed, plan.boards);
     if (!chain.ok())
         return fail(chain.error());
     r.intrinsics = chain.intrinsics.calibration;
@@ -171,48 +317,12 @@ RigCalibrationResult commissionVirtualCell(const CellParams &cell, const RigCame
             return fail(e);
     const vision::BeltMapping mapping(r.intrinsics, r.plane, r.motion);
 
-    // Step 4. Which detected corner is which physical corner: the nearest true corner's image.
-    const std::vector<cv::Point3f> objects = board.objectPoints();
-    std::vector<cv::Point3d> trueCorners;
-    for (const cv::Point3f &o : objects)
-        trueCorners.push_back(board.toBelt(cv::Point3d(o.x, o.y, o.z)));
-    const std::vector<cv::Point2d> trueImages = truth.project(trueCorners);
-    std::vector<int> detectedOf(trueCorners.size(), -1);
-    for (std::size_t i = 0; i < r.plane.imagePoints.size(); ++i) {
-        const cv::Point2d px(r.plane.imagePoints[i]);
-        std::size_t best = 0;
-        for (std::size_t j = 1; j < trueImages.size(); ++j)
-            if (cv::norm(trueImages[j] - px) < cv::norm(trueImages[best] - px))
-                best = j;
-        if (cv::norm(trueImages[best] - px) < 1.5)
-            detectedOf[best] = int(i);
-    }
-    const Vec3 axis = belt.toBelt(Vec3::Zero());
-    const std::array<double, 2> stopX{axis.x() - settings.stopOffset, axis.x() + settings.stopOffset};
-    std::mt19937_64 rng(seed ^ 0x7265676973746572ULL); // "register"
-    std::vector<vision::PointPair> fit, validation;
-    const std::array<Mark, 8> plan = touchPlan(vs.beltBoard.innerCorners);
-    for (std::size_t k = 0; k < plan.size(); ++k) {
-        const Mark &m = plan[k];
-        const std::size_t index = std::size_t(m.row * vs.beltBoard.innerCorners.width + m.col);
-        if (detectedOf[index] < 0)
-            return fail(QStringLiteral("board corner (%1, %2) was not located in the belt-plane image").arg(m.col).arg(m.row));
-        const double deltaE = std::round((stopX[std::size_t(m.stop)] - vs.beltBoardCentre.x) / trueScale);
-        const Vec3 truePoint(trueCorners[index].x + trueScale * deltaE, trueCorners[index].y, trueCorners[index].z);
-        if (!belt.overBelt(truePoint) || std::abs(truePoint.x() - axis.x()) > 0.25 || std::abs(truePoint.y() - axis.y()) > 0.1)
-            return fail(QStringLiteral("mark (%1, %2) carried %3 counts lands at belt (%4, %5) m, outside the robot's reach "
-                                       "(±0.25 m along and ±0.1 m across the belt from the robot axis at x = %6 m)")
-                            .arg(m.col).arg(m.row).arg(deltaE, 0, 'f', 0).arg(truePoint.x(), 0, 'f', 3)
-                            .arg(truePoint.y(), 0, 'f', 3).arg(axis.x(), 0, 'f', 3));
-        const cv::Point2d located = mapping.pixelToBelt(cv::Point2d(r.plane.imagePoints[std::size_t(detectedOf[index])]), 0.0);
-        vision::PointPair pair;
-        pair.belt = Eigen::Vector3d(located.x + r.motion.scale * deltaE, located.y, 0.0);
-        pair.robot = belt.toRobot(truePoint);
-        for (int a = 0; a < 3; ++a)
-            pair.robot[a] += settings.touchNoise * standardNormal(rng);
-        (k < 5 ? fit : validation).push_back(pair);
-    }
-    const vision::RegistrationResult reg = vision::registerBeltToRobot(fit, validation, settings.maxRegistrationResidual);
+    // Step 4.
+    const RegistrationTouches touches = simulateRegistrationTouches(cell, camera, plan.boards, r.plane, mapping, seed, settings);
+    if (!touches.ok)
+        return fail(touches.error);
+    const vision::RegistrationResult reg =
+        vision::registerBeltToRobot(touches.fit, touches.validation, settings.maxRegistrationResidual);
     if (!reg.ok)
         return fail(QStringLiteral("registration: %1").arg(reg.error));
     r.registration = reg.calibration;

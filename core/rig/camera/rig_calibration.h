@@ -26,6 +26,7 @@
 #include "core/vision/calibration/calibration_store.h"
 #include "core/vision/calibration/chessboard.h"
 #include "core/vision/calibration/registration.h"
+#include "core/vision/calibration/virtual_calibration.h"
 
 #include <QString>
 #include <QStringList>
@@ -33,6 +34,7 @@
 #include <cstdint>
 #include <optional>
 #include <utility>
+#include <vector>
 
 namespace deltapick::rig {
 
@@ -79,6 +81,68 @@ struct RigCalibrationResult
 [[nodiscard]] RigCalibrationResult commissionVirtualCell(const CellParams &cell, const RigCameraSettings &camera,
                                                          const QString &storeDirectory, std::uint64_t seed,
                                                          const CommissioningSettings &settings = {});
+
+// commissionVirtualCell's steps one at a time (the calibration wizard runs them so, in a worker thread).
+// With the same seed and settings they give exactly its results:
+//   plan = planCommissioning(cell, camera, settings); renderer = vision::SceneRenderer(camera.camera);
+//   1. intrinsics: vision::planCalibrationViews(camera.camera, plan.boards.handBoard, plan.boards.views, seed),
+//      each view rendered (vision::renderCalibrationView), its corners found, vision::calibrateIntrinsics;
+//   2. belt plane: vision::renderBeltShot(renderer, seed, plan.boards, 0), corners, vision::calibrateBeltPlane;
+//   3. belt motion: shot 1 likewise, vision::calibrateBeltMotion with vision::beltShotCounts;
+//   4. registration: simulateRegistrationTouches, vision::registerBeltToRobot(fit, validation,
+//      settings.maxRegistrationResidual).
+
+/// The inputs checked and the boards placed for steps 1-3.
+struct CommissioningPlan
+{
+    bool ok = false;
+    QString error;                          ///< the problem, naming the field and value (empty when ok)
+    vision::VirtualCalibrationSettings boards; ///< hand-held views, belt board, travel, true scale [m/count]
+};
+
+/// Checks the inputs as commissionVirtualCell does, except that any view count 0..60 is accepted (the
+/// intrinsics step itself refuses fewer than it needs), and places the belt board under the camera.
+[[nodiscard]] CommissioningPlan planCommissioning(const CellParams &cell, const RigCameraSettings &camera,
+                                                  const CommissioningSettings &settings = {});
+
+/// Step 4's simulated tool touches (see the top of this file).
+struct RegistrationTouches
+{
+    bool ok = false;
+    QString error;                          ///< a corner not located, or a mark the robot cannot reach
+    std::vector<vision::PointPair> fit;        ///< five touches to fit
+    std::vector<vision::PointPair> validation; ///< three touches kept out of the fit
+};
+
+/// The touches on the belt board of `boards` whose corners the belt-plane step found in `plane`
+/// (imagePoints), located through `mapping` (intrinsics + plane + motion), the robot side from the true
+/// cell with the touch noise of `settings`.
+[[nodiscard]] RegistrationTouches simulateRegistrationTouches(const CellParams &cell, const RigCameraSettings &camera,
+                                                              const vision::VirtualCalibrationSettings &boards,
+                                                              const vision::BeltPlaneCalibration &plane,
+                                                              const vision::BeltMapping &mapping, std::uint64_t seed,
+                                                              const CommissioningSettings &settings = {});
+
+/// The end-to-end check of a commissioned chain at the robot.
+struct EndToEndCheck
+{
+    bool ok = false;          ///< ran and every corner's error ≤ the limit
+    QString error;            ///< why not (empty when ok)
+    int points = 0;           ///< corners checked
+    double deltaCounts = 0.0; ///< [counts] encoder travel that carried the board to the robot's axis
+    double rmsMm = 0.0;       ///< [mm] RMS error at the robot's axis
+    double maxMm = 0.0;       ///< [mm] largest error at the robot's axis
+};
+
+/// The belt board laid somewhere new (centred under the optical axis, turned by −beltBoardYaw), its image
+/// rendered (noise seed + 3) and its corners found; each corner is mapped into the calibrated belt frame,
+/// carried by the encoder (the board's centre to the robot's axis) with the calibrated scale, and into
+/// the robot frame with the registration, and compared with where that corner really is then. Fails
+/// when an error exceeds `maxError` [m], the board is not found, or the robot's axis is upstream of it.
+[[nodiscard]] EndToEndCheck checkEndToEnd(const CellParams &cell, const RigCameraSettings &camera,
+                                          const vision::BeltMapping &mapping,
+                                          const vision::RegistrationCalibration &registration, std::uint64_t seed,
+                                          const CommissioningSettings &settings = {}, double maxError = 0.002);
 
 /// Loads a commissioned cell for production: refuses (ok false, the store's messages in `error`) when
 /// any step is missing, corrupt, too old, made for another camera configuration or built on another

@@ -42,16 +42,13 @@ ChessboardTarget boardOnBelt(const ChessboardSpec &spec, double x, double y, dou
     return t;
 }
 
-std::vector<cv::Mat> renderCalibrationViews(const SceneRenderer &renderer, const ChessboardSpec &spec, int count,
-                                            std::uint64_t seed)
+std::vector<CalibrationView> planCalibrationViews(const CameraModel &cam, const ChessboardSpec &spec, int count,
+                                                 std::uint64_t seed)
 {
-    const CameraModel &cam = renderer.camera();
     constexpr double degree = std::numbers::pi / 180.0;
     std::mt19937_64 rng(seed);
     std::uniform_real_distribution<double> unit(-1.0, 1.0);
-    std::vector<cv::Mat> views;
-    RenderScene background;
-    background.noiseSigma = 1.5;
+    std::vector<CalibrationView> views;
     const double fx = cam.cameraMatrix(0, 0), fy = cam.cameraMatrix(1, 1);
     const double cx = cam.cameraMatrix(0, 2), cy = cam.cameraMatrix(1, 2);
     for (int i = 0; i < count * 10 && int(views.size()) < count; ++i) {
@@ -74,9 +71,39 @@ std::vector<cv::Mat> renderCalibrationViews(const SceneRenderer &renderer, const
         for (const cv::Point2d &p : cam.project(corners))
             inside = inside && p.x > 5 && p.y > 5 && p.x < cam.imageSize.width - 6 && p.y < cam.imageSize.height - 6;
         if (inside)
-            views.push_back(renderer.render(background, seed * 1000 + std::uint64_t(i), board));
+            views.push_back({board, seed * 1000 + std::uint64_t(i)});
     }
     return views;
+}
+
+cv::Mat renderCalibrationView(const SceneRenderer &renderer, const CalibrationView &view)
+{
+    RenderScene background;
+    background.noiseSigma = 1.5;
+    return renderer.render(background, view.renderSeed, view.board);
+}
+
+std::vector<cv::Mat> renderCalibrationViews(const SceneRenderer &renderer, const ChessboardSpec &spec, int count,
+                                            std::uint64_t seed)
+{
+    std::vector<cv::Mat> images;
+    for (const CalibrationView &view : planCalibrationViews(renderer.camera(), spec, count, seed))
+        images.push_back(renderCalibrationView(renderer, view));
+    return images;
+}
+
+cv::Mat renderBeltShot(const SceneRenderer &renderer, std::uint64_t seed, const VirtualCalibrationSettings &s, int shot)
+{
+    RenderScene belt;
+    belt.noiseSigma = 1.5;
+    return renderer.render(belt, seed + 1 + std::uint64_t(shot),
+                           boardOnBelt(s.beltBoard, s.beltBoardCentre.x + shot * s.travel, s.beltBoardCentre.y,
+                                       s.beltBoardYaw));
+}
+
+double beltShotCounts(const VirtualCalibrationSettings &s, int shot)
+{
+    return shot == 0 ? s.firstCounts : s.firstCounts + shot * s.travel / s.scale;
 }
 
 QString VirtualCalibration::error() const
@@ -98,12 +125,8 @@ VirtualCalibration calibrateVirtualRig(const SceneRenderer &renderer, std::uint6
     r.intrinsics = calibrateIntrinsicsFromImages(renderCalibrationViews(renderer, s.handBoard, s.views, seed), s.handBoard);
     if (!r.intrinsics.ok)
         return r;
-    RenderScene belt;
-    belt.noiseSigma = 1.5;
-    const cv::Mat first = renderer.render(
-        belt, seed + 1, boardOnBelt(s.beltBoard, s.beltBoardCentre.x, s.beltBoardCentre.y, s.beltBoardYaw));
-    const cv::Mat second = renderer.render(
-        belt, seed + 2, boardOnBelt(s.beltBoard, s.beltBoardCentre.x + s.travel, s.beltBoardCentre.y, s.beltBoardYaw));
+    const cv::Mat first = renderBeltShot(renderer, seed, s, 0);
+    const cv::Mat second = renderBeltShot(renderer, seed, s, 1);
     const CornerDetection c1 = findChessboard(first, s.beltBoard), c2 = findChessboard(second, s.beltBoard);
     if (!c1.found || !c2.found) {
         r.plane.error = c1.found ? c2.error : c1.error;
@@ -113,7 +136,7 @@ VirtualCalibration calibrateVirtualRig(const SceneRenderer &renderer, std::uint6
     if (!r.plane.ok)
         return r;
     r.motion = calibrateBeltMotion(r.intrinsics.calibration, r.plane.calibration,
-                                   {{s.firstCounts, c1.corners}, {s.firstCounts + s.travel / s.scale, c2.corners}});
+                                   {{beltShotCounts(s, 0), c1.corners}, {beltShotCounts(s, 1), c2.corners}});
     return r;
 }
 

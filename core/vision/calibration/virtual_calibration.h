@@ -33,6 +33,21 @@ namespace deltapick::vision {
 [[nodiscard]] std::vector<cv::Mat> renderCalibrationViews(const SceneRenderer &renderer, const ChessboardSpec &spec,
                                                           int count, std::uint64_t seed);
 
+/// One hand-held view of renderCalibrationViews: where the board is held, and the image's noise seed.
+struct CalibrationView
+{
+    ChessboardTarget board;        ///< pose in the belt frame
+    std::uint64_t renderSeed = 0;  ///< sensor-noise seed of the view's image
+};
+
+/// The views renderCalibrationViews renders (same poses, same seeds), without rendering them; so a
+/// caller can take them one at a time, as an operator holds the board.
+[[nodiscard]] std::vector<CalibrationView> planCalibrationViews(const CameraModel &camera, const ChessboardSpec &spec,
+                                                                int count, std::uint64_t seed);
+
+/// The camera image (CV_8UC3) of one planned view, on the background renderCalibrationViews uses.
+[[nodiscard]] cv::Mat renderCalibrationView(const SceneRenderer &renderer, const CalibrationView &view);
+
 struct VirtualCalibrationSettings
 {
     ChessboardSpec handBoard{{9, 6}, 0.02};  ///< held in front of the camera for the intrinsics
@@ -54,6 +69,13 @@ struct VirtualCalibration
     [[nodiscard]] bool ok() const { return intrinsics.ok && plane.ok && motion.ok; }
     [[nodiscard]] QString error() const;
 };
+
+/// Shot `shot` (0 or 1) of calibrateVirtualRig's belt board: the board at beltBoardCentre, carried
+/// shot × travel [m] along the belt; the image calibrateVirtualRig takes with `seed`.
+[[nodiscard]] cv::Mat renderBeltShot(const SceneRenderer &renderer, std::uint64_t seed,
+                                     const VirtualCalibrationSettings &settings, int shot);
+/// The encoder count [counts] at that shot: firstCounts + shot × travel / scale.
+[[nodiscard]] double beltShotCounts(const VirtualCalibrationSettings &settings, int shot);
 
 [[nodiscard]] VirtualCalibration calibrateVirtualRig(const SceneRenderer &renderer, std::uint64_t seed,
                                                      const VirtualCalibrationSettings &settings = {});
