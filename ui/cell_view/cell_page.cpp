@@ -1,5 +1,7 @@
 #include "ui/cell_view/cell_page.h"
 
+#include "ui/cell_scene/cell_scene_view.h"
+#include "ui/cell_scene/scene_parts.h"
 #include "ui/cell_view/calibration_preparation.h"
 #include "ui/cell_view/camera_view.h"
 #include "ui/cell_view/cell_status_panel.h"
@@ -7,6 +9,7 @@
 #include "ui/cell_view/track_labels.h"
 
 #include "core/cell/cell_controller.h"
+#include "core/kinematics/workspace.h"
 #include "core/rig/camera/detector_params_for.h"
 
 #include <QHBoxLayout>
@@ -14,6 +17,8 @@
 #include <QLoggingCategory>
 #include <QScrollArea>
 #include <QVBoxLayout>
+
+#include <cmath>
 
 namespace deltapick::ui {
 
@@ -55,8 +60,13 @@ CellPage::CellPage(Options options, QWidget *parent) : QWidget(parent), m_option
     m_alarm->setWordWrap(true);
     m_alarm->setVisible(false);
 
+    m_scene = new CellSceneView(this);
+    m_scene->setObjectName(QStringLiteral("cellScene"));
+    m_scene->setMinimumWidth(320);
+
     auto *centre = new QHBoxLayout;
-    centre->addWidget(m_camera, 1);
+    centre->addWidget(m_camera, 3);
+    centre->addWidget(m_scene, 2);
     centre->addWidget(scroll);
     auto *layout = new QVBoxLayout(this);
     layout->addWidget(m_banner);
@@ -166,6 +176,16 @@ bool CellPage::openCell()
     m_ioError.clear();
     m_sinceFrame.start();
     wire();
+    {
+        const cell::CellController *c = m_vc->cell();
+        const kinematics::DeltaKinematics kin(m_vc->motionConfig().geometry);
+        m_scene->setRobot(kin, kinematics::WorkspaceEnvelope::compute(kin));
+        // The belt from where the camera first sees parts to where the tracker gives them up.
+        const double width = m_vc->rig()->config().cell.conveyor.geometry.width;
+        m_scene->setBelt(c->config().robotFromBelt, width, c->config().tracker.viewMinX - 0.05, c->config().tracker.exitX + 0.05);
+        m_scene->setPickWindow(c->config().window);
+        m_scene->setClasses(rig::detectorParamsFor(m_vc->rig()->config().cell.classes).classes);
+    }
     m_readoutTimer.start();
     refreshReadouts();
     emit cellStateChanged(m_vc->cell()->state(), tr("press Start to run the cell"));
@@ -284,6 +304,26 @@ void CellPage::showNewestFrame()
     m_sinceFrame.restart();
 }
 
+void CellPage::refreshScene()
+{
+    const cell::CellController *c = m_vc->cell();
+    if (m_robot.valid) {
+        const kinematics::Pose pose{m_robot.pose[0], m_robot.pose[1], m_robot.pose[2], m_robot.pose[3]};
+        m_scene->setToolPose(pose);
+        emit robotMeasured(pose, kinematics::JointVector(m_robot.joints[0], m_robot.joints[1], m_robot.joints[2], m_robot.joints[3]));
+    }
+    const auto &clock = m_vc->conveyorClock();
+    const double counts = clock ? clock->countsAt(vision::steadyNow()) : std::nan("");
+    std::optional<int> next = c->activeTrackId();
+    if (!next) {
+        const auto available = c->tracker().available();
+        if (!available.empty())
+            next = available.front();
+    }
+    m_scene->setParts(scenePartsFrom(c->tracker(), counts, c->config().robotFromBelt, next));
+    m_scene->setTrajectory(c->currentTrajectory());
+}
+
 void CellPage::refreshReadouts()
 {
     if (!m_vc)
@@ -293,6 +333,7 @@ void CellPage::refreshReadouts()
     m_telemetryNext = m_vc->motion()->telemetry()->readSince(m_telemetryNext, m_samples, kMaxSamples);
     m_robot = updateRobotReadout(m_robot, m_samples);
     m_panel->setRobot(m_robot);
+    refreshScene();
 
     const cell::CellController *c = m_vc->cell();
     const io::IoBoard *io = m_vc->ioBoard();

@@ -37,6 +37,7 @@ class QLabel;
 namespace deltapick::ui {
 
 class CameraView;
+class CellSceneView;
 class CellStatusPanel;
 
 class CellPage : public QWidget
@@ -76,6 +77,9 @@ public:
     [[nodiscard]] cell::CellController *cellController() const;
     [[nodiscard]] std::optional<cell::CellState> cellState() const;
     [[nodiscard]] CameraView *cameraView() const { return m_camera; }
+    /// Top and side view of the robot, its envelope, the belt, the pick window, the parts and the
+    /// trajectory it is running.
+    [[nodiscard]] CellSceneView *sceneView() const { return m_scene; }
     [[nodiscard]] CellStatusPanel *statusPanel() const { return m_panel; }
     [[nodiscard]] const ProductionCounters &counters() const { return m_counters; }
     [[nodiscard]] const RobotReadout &robotReadout() const { return m_robot; }
@@ -100,6 +104,9 @@ signals:
     void cellOpened(deltapick::headless::VirtualCell *cell);
     /// … and is about to close (detach now; the pointer dies after this returns).
     void cellClosing();
+    /// The newest measured tool pose and joints, at the readout rate (~10 Hz), for the jog and teach
+    /// panels.
+    void robotMeasured(const deltapick::kinematics::Pose &pose, const deltapick::kinematics::JointVector &joints);
 
 protected:
     void showEvent(QShowEvent *event) override;
@@ -111,6 +118,7 @@ private:
     void onResult(const std::shared_ptr<const vision::VisionResult> &result);
     void showNewestFrame();
     void refreshReadouts();
+    void refreshScene();
     void showAlarm(const QString &source, const QString &severity, const QString &message);
 
     Options m_options;
@@ -121,6 +129,7 @@ private:
     bool m_awaitingPreparation = false; ///< beginOpen() is waiting for m_preparation to open the cell
 
     CameraView *m_camera = nullptr;
+    CellSceneView *m_scene = nullptr;
     CellStatusPanel *m_panel = nullptr;
     QLabel *m_banner = nullptr;
     QLabel *m_alarm = nullptr;
