@@ -3,6 +3,7 @@
 
 #include "core/config/app_config.h"
 #include "core/headless/headless_run.h"
+#include "ui/i18n/language.h"
 #include "ui/main_window/command_line.h"
 #include "ui/main_window/main_window.h"
 #include "ui/main_window/startup_config.h"
@@ -66,6 +67,12 @@ int main(int argc, char **argv)
         std::fprintf(stderr, "deltapick: %s\n", qPrintable(options.error));
         return 2;
     }
+    deltapick::ui::Language language;
+    if (!options.language.isEmpty())
+        deltapick::ui::Language::store(options.language);
+    const QString languageError = language.apply(deltapick::ui::Language::resolve(deltapick::ui::Language::stored()));
+    if (!languageError.isEmpty())
+        std::fprintf(stderr, "deltapick: %s; the window stays English\n", qPrintable(languageError));
     QGuiApplication::setApplicationDisplayName(QStringLiteral("DeltaPick"));
     QGuiApplication::setWindowIcon(QIcon(QStringLiteral(":/icons/deltapick.svg")));
 
@@ -77,7 +84,7 @@ int main(int argc, char **argv)
 
     using deltapick::ui::MainWindow;
     MainWindow::Options windowOptions;
-    const MainWindow::Page page = options.page == QLatin1String("explorer") ? MainWindow::Page::Explorer : MainWindow::Page::Cell;
+    const MainWindow::Page page = MainWindow::pageFromName(options.page).value_or(MainWindow::Page::Cell);
     if (!options.screenshotPath.isEmpty()) {
         windowOptions.startupDialogs = false;
         windowOptions.rememberGeometry = false;

@@ -8,6 +8,7 @@ namespace {
 const QString kConfig = QStringLiteral("config");
 const QString kScreenshot = QStringLiteral("screenshot");
 const QString kPage = QStringLiteral("page");
+const QString kLanguage = QStringLiteral("language");
 } // namespace
 
 void CommandLine::setUp(QCommandLineParser &parser)
@@ -27,8 +28,12 @@ void CommandLine::setUp(QCommandLineParser &parser)
            "page the virtual cell is started and shown running for about ten seconds first."),
         tr("file")));
     parser.addOption(QCommandLineOption(
-        kPage, tr("Open on <page>: cell (the live cell, default) or explorer (the kinematics explorer)."), tr("page"),
+        kPage, tr("Open on <page>: cell (the live cell, default), manual (jog and teach), plots, alarms or explorer "
+                  "(the kinematics explorer)."), tr("page"),
         QStringLiteral("cell")));
+    parser.addOption(QCommandLineOption(
+        kLanguage, tr("Window language: system (follow the system locale), en (English) or fa (Persian, right to left). "
+                      "Remembered for the next start."), tr("language")));
 }
 
 CommandLine CommandLine::from(const QCommandLineParser &parser, const QString &defaultConfig)
@@ -38,10 +43,19 @@ CommandLine CommandLine::from(const QCommandLineParser &parser, const QString &d
     c.configPath = c.configGiven ? parser.value(kConfig) : defaultConfig;
     c.screenshotPath = parser.value(kScreenshot);
     const QString page = parser.value(kPage);
-    if (page == QLatin1String("cell") || page == QLatin1String("explorer"))
+    static const QStringList pages{QStringLiteral("cell"), QStringLiteral("manual"), QStringLiteral("plots"),
+                                   QStringLiteral("alarms"), QStringLiteral("explorer")};
+    if (pages.contains(page))
         c.page = page;
     else
-        c.error = tr("--page %1: expected cell or explorer").arg(page);
+        c.error = tr("--page %1: expected cell, manual, plots, alarms or explorer").arg(page);
+    if (parser.isSet(kLanguage)) {
+        const QString language = parser.value(kLanguage);
+        if (language == QLatin1String("system") || language == QLatin1String("en") || language == QLatin1String("fa"))
+            c.language = language;
+        else if (c.error.isEmpty())
+            c.error = tr("--language %1: expected system, en or fa").arg(language);
+    }
     return c;
 }
 

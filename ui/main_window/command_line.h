@@ -1,6 +1,6 @@
 #pragma once
-/// DeltaPick's command line: --help, --version, --config <file>, --page cell|explorer, --screenshot
-/// <file.png>; the headless production options are declared by core/headless (headless_run.h).
+/// DeltaPick's command line: --help, --version, --config <file>, --page cell|manual|plots|alarms|explorer, --screenshot
+/// <file.png>, --language system|en|fa; the headless production options are declared by core/headless (headless_run.h).
 /// Lives in the library (not in app/) so its parsing is tested without starting the executable.
 
 #include <QCoreApplication>
@@ -19,7 +19,8 @@ public:
     QString configPath;     ///< the configuration file to read
     bool configGiven = false; ///< true when --config was given (a missing file is then an error)
     QString screenshotPath; ///< non-empty: render the main window to this PNG and exit
-    QString page = QStringLiteral("cell"); ///< the page the window opens on: "cell" or "explorer"
+    QString page = QStringLiteral("cell"); ///< the page the window opens on: cell, manual, plots, alarms, explorer
+    QString language;       ///< --language: "system", "en" or "fa"; empty = the stored setting
     QString error;          ///< a bad option value, naming the option and the value; empty when fine
 
     /// Declares the options (and the standard --help / --version) on a parser.
