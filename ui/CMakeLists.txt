@@ -29,7 +29,8 @@ add_library(deltapick_ui STATIC
   cell_view/cell_page.h cell_view/cell_page.cpp
   main_window/command_line.h main_window/command_line.cpp
   main_window/startup_config.h main_window/startup_config.cpp
-  main_window/main_window.h main_window/main_window.cpp
+  main_window/operator_pages.h main_window/operator_pages.cpp
+  main_window/main_window.h main_window/main_window.cpp main_window/main_window_dialogs.cpp
   version.h.in)
 add_library(deltapick::ui ALIAS deltapick_ui)
 

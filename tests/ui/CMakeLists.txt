@@ -26,7 +26,7 @@ set_tests_properties(app_missing_config PROPERTIES LABELS "gui" TIMEOUT 60
   ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 add_test(NAME app_bad_page COMMAND deltapick --page nowhere --screenshot ${CMAKE_CURRENT_BINARY_DIR}/never.png)
 set_tests_properties(app_bad_page PROPERTIES LABELS "gui" TIMEOUT 30
-  PASS_REGULAR_EXPRESSION "--page nowhere: expected cell or explorer"
+  PASS_REGULAR_EXPRESSION "--page nowhere: expected cell, manual, plots, alarms or explorer"
   ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 
 # The cell page: state → buttons and the e-stop keys, the readouts and the camera view without devices.

@@ -190,8 +190,16 @@ private slots:
         QCOMPARE(CommandLine::from(paged, {}).page, QStringLiteral("explorer"));
         QCommandLineParser wrongPage;
         CommandLine::setUp(wrongPage);
-        QVERIFY(wrongPage.parse({QStringLiteral("deltapick"), QStringLiteral("--page"), QStringLiteral("plots")}));
-        QCOMPARE(CommandLine::from(wrongPage, {}).error, QStringLiteral("--page plots: expected cell or explorer"));
+        QVERIFY(wrongPage.parse({QStringLiteral("deltapick"), QStringLiteral("--page"), QStringLiteral("robots")}));
+        QCOMPARE(CommandLine::from(wrongPage, {}).error, QStringLiteral("--page robots: expected cell, manual, plots, alarms or explorer"));
+        QCommandLineParser language;
+        CommandLine::setUp(language);
+        QVERIFY(language.parse({QStringLiteral("deltapick"), QStringLiteral("--language"), QStringLiteral("fa")}));
+        QCOMPARE(CommandLine::from(language, {}).language, QStringLiteral("fa"));
+        QCommandLineParser badLanguage;
+        CommandLine::setUp(badLanguage);
+        QVERIFY(badLanguage.parse({QStringLiteral("deltapick"), QStringLiteral("--language"), QStringLiteral("de")}));
+        QCOMPARE(CommandLine::from(badLanguage, {}).error, QStringLiteral("--language de: expected system, en or fa"));
 
         QCommandLineParser bad;
         CommandLine::setUp(bad);
@@ -214,17 +222,27 @@ private slots:
         QVERIFY(!w.windowIcon().pixmap(32, 32).isNull());
     }
 
-    void pages_cellFirst_explorerSecond_titleFollows()
+    void pages_cellFirst_explorerLast_titleFollows()
     {
         MainWindow w(StartupConfig{}, noCell());
         QCOMPARE(w.currentPage(), MainWindow::Page::Cell);
         QCOMPARE(w.windowTitle(), QStringLiteral("Cell"));
         auto *tabs = w.findChild<QTabWidget *>(QStringLiteral("pages"));
         QVERIFY(tabs);
-        QCOMPARE(tabs->count(), 2);
+        QCOMPARE(tabs->count(), 5);
         QCOMPARE(tabs->widget(0), static_cast<QWidget *>(w.cellPage()));
-        QVERIFY(tabs->widget(1)->isAncestorOf(w.robotView()));
-        QVERIFY(tabs->widget(1)->isAncestorOf(w.explorer()));
+        QVERIFY(tabs->widget(4)->isAncestorOf(w.robotView()));
+        QVERIFY(tabs->widget(4)->isAncestorOf(w.explorer()));
+        for (const auto &[name, page] : {std::pair{"manual", MainWindow::Page::Manual}, std::pair{"plots", MainWindow::Page::Plots},
+                                         std::pair{"alarms", MainWindow::Page::Alarms}, std::pair{"explorer", MainWindow::Page::Explorer}}) {
+            QCOMPARE(MainWindow::pageFromName(QLatin1String(name)), std::optional(page));
+            w.showPage(page);
+            QCOMPARE(w.currentPage(), page);
+        }
+        QVERIFY(!MainWindow::pageFromName(QStringLiteral("nowhere")));
+        // Without a cell the manual page says why nothing can be jogged.
+        w.showPage(MainWindow::Page::Manual);
+        QCOMPARE(w.windowTitle(), QStringLiteral("Manual"));
         w.showPage(MainWindow::Page::Explorer);
         QCOMPARE(w.currentPage(), MainWindow::Page::Explorer);
         QCOMPARE(w.windowTitle(), QStringLiteral("Kinematics explorer"));

@@ -5,6 +5,9 @@
 #include "ui/cell_view/cell_page.h"
 #include "ui/common/status_colors.h"
 #include "ui/explorer/explorer_panel.h"
+#include "ui/alarms/alarms_panel.h"
+#include "ui/main_window/operator_pages.h"
+#include "ui/plots/telemetry_plot_panel.h"
 #include "ui/robot_model/robot_model.h"
 #include "ui/robot_view/robot_view.h"
 #include "ui/version.h"
@@ -19,6 +22,7 @@
 #include <QLoggingCategory>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QRegularExpression>
 #include <QScrollArea>
 #include <QSettings>
 #include <QSplitter>
@@ -78,11 +82,23 @@ MainWindow::MainWindow(const StartupConfig &startup, Options options, QWidget *p
     cellOptions.openWhenShown = m_options.openCell;
     m_cellPage = new CellPage(cellOptions, this);
 
+    m_operator = new OperatorPages(m_cellPage, this);
+
     m_pages = new QTabWidget(this);
     m_pages->setObjectName(QStringLiteral("pages"));
     m_pages->setDocumentMode(true);
     m_pages->addTab(m_cellPage, tr("Cell"));
+    m_pages->addTab(m_operator->manualPage(), tr("Manual"));
+    m_pages->addTab(m_operator->plots(), tr("Plots"));
+    m_pages->addTab(m_operator->alarms(), tr("Alarms"));
     m_pages->addTab(m_explorerPage, tr("Kinematics explorer"));
+    m_pages->setTabToolTip(1, tr("Jog the robot and teach points and programs (in manual operation)"));
+    m_pages->setTabToolTip(2, tr("Joint position, set-point, following error and velocity command, live"));
+    m_pages->setTabToolTip(3, tr("Alarms and events of the cell, with acknowledgement and history"));
+    connect(m_operator, &OperatorPages::unacknowledgedAlarmsChanged, this, [this](int n) {
+        const int index = m_pages->indexOf(m_operator->alarms());
+        m_pages->setTabText(index, n > 0 ? tr("Alarms (%1)").arg(n) : tr("Alarms"));
+    });
     connect(m_pages, &QTabWidget::currentChanged, this, &MainWindow::updateTitle);
 
     // The control bar sits outside the tabs: Stop and the e-stop are at hand on every page.
@@ -160,25 +176,61 @@ void MainWindow::connectCell()
     connect(m_cellPage, &CellPage::cellUnavailable, m_controlBar, &CellControlBar::setUnavailable);
 }
 
-MainWindow::Page MainWindow::currentPage() const
+std::optional<MainWindow::Page> MainWindow::pageFromName(const QString &name)
 {
-    return m_pages->currentWidget() == m_cellPage ? Page::Cell : Page::Explorer;
+    if (name == QLatin1String("cell"))
+        return Page::Cell;
+    if (name == QLatin1String("manual"))
+        return Page::Manual;
+    if (name == QLatin1String("plots"))
+        return Page::Plots;
+    if (name == QLatin1String("alarms"))
+        return Page::Alarms;
+    if (name == QLatin1String("explorer"))
+        return Page::Explorer;
+    return std::nullopt;
 }
 
-void MainWindow::showPage(Page page)
+QWidget *MainWindow::pageWidget(Page page) const
 {
-    m_pages->setCurrentWidget(page == Page::Cell ? static_cast<QWidget *>(m_cellPage) : m_explorerPage);
+    switch (page) {
+    case Page::Cell: return m_cellPage;
+    case Page::Manual: return m_operator->manualPage();
+    case Page::Plots: return m_operator->plots();
+    case Page::Alarms: return m_operator->alarms();
+    case Page::Explorer: return m_explorerPage;
+    }
+    return m_cellPage;
 }
+
+MainWindow::Page MainWindow::currentPage() const
+{
+    for (Page p : {Page::Cell, Page::Manual, Page::Plots, Page::Alarms, Page::Explorer})
+        if (m_pages->currentWidget() == pageWidget(p))
+            return p;
+    return Page::Cell;
+}
+
+void MainWindow::showPage(Page page) { m_pages->setCurrentWidget(pageWidget(page)); }
 
 void MainWindow::updateTitle()
 {
     // The platform adds " — DeltaPick" (the application display name).
-    setWindowTitle(currentPage() == Page::Cell ? tr("Cell") : tr("Kinematics explorer"));
+    const int index = m_pages->currentIndex();
+    QString title = m_pages->tabText(index);
+    title.remove(QRegularExpression(QStringLiteral(" \\(\\d+\\)$")));
+    setWindowTitle(title);
 }
 
 void MainWindow::buildMenus()
 {
     QMenu *file = menuBar()->addMenu(tr("&File"));
+    QAction *settingsAction = file->addAction(tr("&Settings…"), this, [this] { openSettings(); });
+    settingsAction->setShortcut(QKeySequence::Preferences);
+    settingsAction->setObjectName(QStringLiteral("settingsAction"));
+    QAction *calibrationAction = file->addAction(tr("&Calibration…"), this, [this] { openCalibration(); });
+    calibrationAction->setObjectName(QStringLiteral("calibrationAction"));
+    file->addSeparator();
     QAction *quit = file->addAction(tr("&Quit"), this, &QWidget::close);
     quit->setShortcut(QKeySequence::Quit);
     quit->setObjectName(QStringLiteral("quitAction"));
@@ -186,14 +238,22 @@ void MainWindow::buildMenus()
     QMenu *view = menuBar()->addMenu(tr("&View"));
     QAction *cellPageAction = view->addAction(tr("&Cell"), this, [this] { showPage(Page::Cell); });
     cellPageAction->setShortcut(Qt::CTRL | Qt::Key_1);
+    QAction *manualPageAction = view->addAction(tr("&Manual (jog and teach)"), this, [this] { showPage(Page::Manual); });
+    manualPageAction->setShortcut(Qt::CTRL | Qt::Key_2);
+    QAction *plotsPageAction = view->addAction(tr("&Plots"), this, [this] { showPage(Page::Plots); });
+    plotsPageAction->setShortcut(Qt::CTRL | Qt::Key_3);
+    QAction *alarmsPageAction = view->addAction(tr("&Alarms"), this, [this] { showPage(Page::Alarms); });
+    alarmsPageAction->setShortcut(Qt::CTRL | Qt::Key_4);
     QAction *explorerPageAction = view->addAction(tr("&Kinematics explorer"), this, [this] { showPage(Page::Explorer); });
-    explorerPageAction->setShortcut(Qt::CTRL | Qt::Key_2);
+    explorerPageAction->setShortcut(Qt::CTRL | Qt::Key_5);
     view->addSeparator();
     QAction *home = view->addAction(tr("&Home pose"), this, [this] {
         showPage(Page::Explorer);
         m_explorer->setTarget(m_model->kinematics()->homePose());
     });
     home->setShortcut(Qt::CTRL | Qt::Key_H);
+    view->addSeparator();
+    buildLanguageMenu(view->addMenu(tr("&Language")));
 
     QMenu *cellMenu = menuBar()->addMenu(tr("C&ell"));
     cellMenu->addAction(tr("&Start"), m_cellPage, &CellPage::start);

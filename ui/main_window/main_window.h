@@ -1,6 +1,9 @@
 #pragma once
-/// DeltaPick's main window, two pages in tabs: "Cell", the live cell at a glance (cell_view/cell_page.h,
-/// the page it opens on), and "Kinematics explorer", the robot view with the explorer panel beside it.
+/// DeltaPick's main window, pages in tabs: "Cell", the live cell at a glance (cell_view/cell_page.h, the
+/// page it opens on); "Manual", jog and teach (main_window/operator_pages.h); "Plots", the control loop's
+/// telemetry; "Alarms", from the production database; and "Kinematics explorer", the robot view with the
+/// explorer panel beside it. File → Settings… and Calibration… open their dialogs, View → Language
+/// chooses English or Persian (on the next start).
 /// Under both, always visible, the cell control bar: Start / Pause / Resume / Stop / Recover, the cell
 /// state and the E-STOP button, also on the keys Esc and F12. A status bar reports configuration
 /// problems; Help → About. Window geometry is kept in QSettings between runs.
@@ -11,7 +14,11 @@
 
 #include <QMainWindow>
 
+#include <optional>
+
+class QDialog;
 class QLabel;
+class QMenu;
 class QSplitter;
 class QTabWidget;
 
@@ -19,6 +26,7 @@ namespace deltapick::ui {
 
 class CellControlBar;
 class CellPage;
+class OperatorPages;
 class ExplorerPanel;
 class RobotModel;
 class RobotView;
@@ -42,7 +50,9 @@ public:
         headless::VirtualCellOptions cell;
     };
 
-    enum class Page { Cell, Explorer };
+    enum class Page { Cell, Manual, Plots, Alarms, Explorer };
+    /// The page for a --page value ("cell", "manual", "plots", "alarms", "explorer").
+    [[nodiscard]] static std::optional<Page> pageFromName(const QString &name);
 
     explicit MainWindow(const StartupConfig &startup, QWidget *parent = nullptr);
     MainWindow(const StartupConfig &startup, Options options, QWidget *parent = nullptr);
@@ -53,6 +63,12 @@ public:
     [[nodiscard]] ExplorerPanel *explorer() const { return m_explorer; }
     [[nodiscard]] CellPage *cellPage() const { return m_cellPage; }
     [[nodiscard]] CellControlBar *controlBar() const { return m_controlBar; }
+    [[nodiscard]] OperatorPages *operatorPages() const { return m_operator; }
+    /// Opens the settings dialog on the configuration the window started with (modal; `exec` false:
+    /// returned open, for tests). Returns the dialog.
+    QDialog *openSettings(bool exec = true);
+    /// Opens the calibration wizard for the virtual cell's camera (modal unless `exec` is false).
+    QDialog *openCalibration(bool exec = true);
     [[nodiscard]] Page currentPage() const;
     void showPage(Page page);
     [[nodiscard]] const StartupConfig &startupConfig() const { return m_startup; }
@@ -77,6 +93,8 @@ protected:
 private:
     [[nodiscard]] QWidget *buildExplorerPage();
     void buildMenus();
+    void buildLanguageMenu(QMenu *menu);
+    [[nodiscard]] QWidget *pageWidget(Page page) const;
     void connectCell();
     void updateTitle();
     void connectModel();
@@ -92,6 +110,7 @@ private:
     QTabWidget *m_pages = nullptr;
     CellPage *m_cellPage = nullptr;
     QWidget *m_explorerPage = nullptr;
+    OperatorPages *m_operator = nullptr;
     CellControlBar *m_controlBar = nullptr;
     QLabel *m_configProblem = nullptr; ///< the configuration error or warning, if any
     QLabel *m_configLabel = nullptr;   ///< where the configuration came from

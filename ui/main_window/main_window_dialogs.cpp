@@ -1,0 +1,95 @@
+// The main window's dialogs: settings, calibration wizard and the language menu.
+#include "ui/main_window/main_window.h"
+
+#include "ui/calibration/calibration_wizard.h"
+#include "ui/cell_view/calibration_preparation.h"
+#include "ui/cell_view/cell_page.h"
+#include "ui/i18n/language.h"
+#include "ui/settings/settings_dialog.h"
+
+#include "core/config/app_config.h"
+#include "core/rig/camera/cell_layout.h"
+
+#include <QActionGroup>
+#include <QMenu>
+#include <QMessageBox>
+#include <QStatusBar>
+
+namespace deltapick::ui {
+
+QDialog *MainWindow::openSettings(bool exec)
+{
+    const QString path = m_startup.path.isEmpty() ? config::defaultConfigPath() : m_startup.path;
+    std::shared_ptr<vision::DetectorSettings> detector;
+    if (auto *vc = m_cellPage->virtualCell())
+        detector = vc->detectorSettings();
+    auto *dialog = new SettingsDialog(m_startup.config, path, detector, this);
+    dialog->setObjectName(QStringLiteral("settingsDialog"));
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    connect(dialog, &SettingsDialog::configSaved, this, [this, path](const config::AppConfig &saved) {
+        m_startup.config = saved;
+        m_startup.path = path;
+        statusBar()->showMessage(tr("Settings saved to %1. The virtual cell keeps its simulated hardware; real drives, "
+                                    "camera and gains take effect at the next start.")
+                                     .arg(path),
+                                 10000);
+    });
+    if (exec)
+        dialog->exec();
+    else
+        dialog->show();
+    return dialog;
+}
+
+QDialog *MainWindow::openCalibration(bool exec)
+{
+    headless::VirtualCellOptions options = m_options.cell;
+    rig::RigCameraSettings camera = rig::defaultRigCamera();
+    camera.seed = options.seed;
+    auto *wizard = new CalibrationWizard(rig::virtualCellLayout(), camera, calibrationDirectoryFor(options), this);
+    wizard->setObjectName(QStringLiteral("calibrationWizard"));
+    wizard->setAttribute(Qt::WA_DeleteOnClose);
+    connect(wizard, &CalibrationWizard::calibrationSaved, this, [this](const QString &directory) {
+        // The cell reads its calibration when it opens: reopen it now if it is idle.
+        const auto state = m_cellPage->cellState();
+        if (m_cellPage->isOpen() && state && *state == cell::CellState::Stopped) {
+            m_cellPage->closeCell();
+            m_cellPage->beginOpen();
+            statusBar()->showMessage(tr("Calibration saved to %1; the cell is reopened with it.").arg(directory), 10000);
+        } else {
+            statusBar()->showMessage(tr("Calibration saved to %1; it is used when the cell is next opened (stop it and "
+                                        "restart DeltaPick).")
+                                         .arg(directory),
+                                     10000);
+        }
+    });
+    if (exec)
+        wizard->exec();
+    else
+        wizard->show();
+    return wizard;
+}
+
+void MainWindow::buildLanguageMenu(QMenu *menu)
+{
+    menu->setObjectName(QStringLiteral("languageMenu"));
+    auto *group = new QActionGroup(menu);
+    const QString stored = Language::stored();
+    auto add = [&](const QString &code, const QString &label) {
+        QAction *a = menu->addAction(label);
+        a->setCheckable(true);
+        a->setChecked(code == stored);
+        a->setData(code);
+        group->addAction(a);
+        connect(a, &QAction::triggered, this, [this, code] {
+            Language::store(code);
+            QMessageBox::information(this, tr("Language"),
+                                     tr("The language changes when DeltaPick is started again."));
+        });
+    };
+    add(QStringLiteral("system"), tr("Follow the system"));
+    for (const QString &code : Language::available())
+        add(code, Language::nativeName(code));
+}
+
+} // namespace deltapick::ui
