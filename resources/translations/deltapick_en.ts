@@ -300,10 +300,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Open on &lt;page&gt;: cell (the live cell, default) or explorer (the kinematics explorer).</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>page</source>
         <translation type="unfinished"></translation>
     </message>
@@ -316,11 +312,15 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>--page %1: expected cell or explorer</source>
+        <source>--language %1: expected system, en or fa</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>--language %1: expected system, en or fa</source>
+        <source>Open on &lt;page&gt;: cell (the live cell, default), manual (jog and teach), plots, alarms or explorer (the kinematics explorer).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--page %1: expected cell, manual, plots, alarms or explorer</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1863,6 +1863,82 @@
         <source>%1 could not be used. DeltaPick runs with the documented defaults until it is fixed.</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Manual</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Plots</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Alarms</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Jog the robot and teach points and programs (in manual operation)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Joint position, set-point, following error and velocity command, live</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Alarms and events of the cell, with acknowledgement and history</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Alarms (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Settings…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Calibration…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Manual (jog and teach)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Plots</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Alarms</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Language</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Settings saved to %1. The virtual cell keeps its simulated hardware; real drives, camera and gains take effect at the next start.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Calibration saved to %1; the cell is reopened with it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Calibration saved to %1; it is used when the cell is next opened (stop it and restart DeltaPick).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Language</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The language changes when DeltaPick is started again.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Follow the system</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>deltapick::ui::ManualIoControls</name>
@@ -1900,6 +1976,13 @@
     </message>
     <message>
         <source>Conveyor:</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>deltapick::ui::OperatorPages</name>
+    <message>
+        <source>the cell is closed</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

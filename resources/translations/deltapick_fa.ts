@@ -299,10 +299,6 @@
         <translation>پنجره اصلی را بیرون از صفحه در فایل PNG &lt;file&gt; رندر کن و خارج شو (برای مستندات و آزمون‌ها). در صفحه سلول، ابتدا سلول مجازی راه‌اندازی می‌شود و حدود ده ثانیه در حال کار نشان داده می‌شود.</translation>
     </message>
     <message>
-        <source>Open on &lt;page&gt;: cell (the live cell, default) or explorer (the kinematics explorer).</source>
-        <translation>باز کردن روی &lt;page&gt;: cell (سلول زنده، پیش‌فرض) یا explorer (کاوشگر سینماتیک).</translation>
-    </message>
-    <message>
         <source>page</source>
         <translation>page</translation>
     </message>
@@ -315,12 +311,16 @@
         <translation>language</translation>
     </message>
     <message>
-        <source>--page %1: expected cell or explorer</source>
-        <translation>‎--page %1: مقدار cell یا explorer انتظار می‌رفت</translation>
-    </message>
-    <message>
         <source>--language %1: expected system, en or fa</source>
         <translation>‎--language %1: مقدار system، en یا fa انتظار می‌رفت</translation>
+    </message>
+    <message>
+        <source>Open on &lt;page&gt;: cell (the live cell, default), manual (jog and teach), plots, alarms or explorer (the kinematics explorer).</source>
+        <translation>باز شدن روی &lt;page&gt;: cell (سلول کاری زنده، پیش‌فرض)، manual (جاگ و آموزش نقطه)، plots (نمودارها)، alarms (هشدارها) یا explorer (کاوشگر سینماتیک).</translation>
+    </message>
+    <message>
+        <source>--page %1: expected cell, manual, plots, alarms or explorer</source>
+        <translation>--page %1: یکی از cell، manual، plots، alarms یا explorer انتظار می‌رفت</translation>
     </message>
 </context>
 <context>
@@ -1862,6 +1862,82 @@
         <source>%1 could not be used. DeltaPick runs with the documented defaults until it is fixed.</source>
         <translation>%1 قابل استفاده نبود. DeltaPick تا رفع آن با مقادیر پیش‌فرض مستند کار می‌کند.</translation>
     </message>
+    <message>
+        <source>Manual</source>
+        <translation>دستی</translation>
+    </message>
+    <message>
+        <source>Plots</source>
+        <translation>نمودارها</translation>
+    </message>
+    <message>
+        <source>Alarms</source>
+        <translation>هشدارها</translation>
+    </message>
+    <message>
+        <source>Jog the robot and teach points and programs (in manual operation)</source>
+        <translation>جاگ ربات و آموزش نقطه‌ها و برنامه‌ها (در کار دستی)</translation>
+    </message>
+    <message>
+        <source>Joint position, set-point, following error and velocity command, live</source>
+        <translation>موقعیت مفصل، مقدار مطلوب، خطای تعقیب و فرمان سرعت، به‌صورت زنده</translation>
+    </message>
+    <message>
+        <source>Alarms and events of the cell, with acknowledgement and history</source>
+        <translation>هشدارها و رویدادهای سلول کاری، با تأیید و تاریخچه</translation>
+    </message>
+    <message>
+        <source>Alarms (%1)</source>
+        <translation>هشدارها (%1)</translation>
+    </message>
+    <message>
+        <source>&amp;Settings…</source>
+        <translation>&amp;تنظیمات…</translation>
+    </message>
+    <message>
+        <source>&amp;Calibration…</source>
+        <translation>&amp;کالیبراسیون…</translation>
+    </message>
+    <message>
+        <source>&amp;Manual (jog and teach)</source>
+        <translation>&amp;دستی (جاگ و آموزش نقطه)</translation>
+    </message>
+    <message>
+        <source>&amp;Plots</source>
+        <translation>&amp;نمودارها</translation>
+    </message>
+    <message>
+        <source>&amp;Alarms</source>
+        <translation>&amp;هشدارها</translation>
+    </message>
+    <message>
+        <source>&amp;Language</source>
+        <translation>&amp;زبان</translation>
+    </message>
+    <message>
+        <source>Settings saved to %1. The virtual cell keeps its simulated hardware; real drives, camera and gains take effect at the next start.</source>
+        <translation>تنظیمات در %1 ذخیره شد. سلول کاری مجازی سخت‌افزار شبیه‌سازی‌شدهٔ خود را نگه می‌دارد؛ درایوها، دوربین و ضرایب واقعی از اجرای بعدی اعمال می‌شوند.</translation>
+    </message>
+    <message>
+        <source>Calibration saved to %1; the cell is reopened with it.</source>
+        <translation>کالیبراسیون در %1 ذخیره شد؛ سلول کاری با آن دوباره باز می‌شود.</translation>
+    </message>
+    <message>
+        <source>Calibration saved to %1; it is used when the cell is next opened (stop it and restart DeltaPick).</source>
+        <translation>کالیبراسیون در %1 ذخیره شد؛ دفعهٔ بعد که سلول کاری باز شود به کار می‌رود (آن را متوقف کنید و DeltaPick را دوباره اجرا کنید).</translation>
+    </message>
+    <message>
+        <source>Language</source>
+        <translation>زبان</translation>
+    </message>
+    <message>
+        <source>The language changes when DeltaPick is started again.</source>
+        <translation>زبان با اجرای دوبارهٔ DeltaPick تغییر می‌کند.</translation>
+    </message>
+    <message>
+        <source>Follow the system</source>
+        <translation>پیروی از سیستم</translation>
+    </message>
 </context>
 <context>
     <name>deltapick::ui::ManualIoControls</name>
@@ -1900,6 +1976,13 @@
     <message>
         <source>Conveyor:</source>
         <translation>نوار نقاله:</translation>
+    </message>
+</context>
+<context>
+    <name>deltapick::ui::OperatorPages</name>
+    <message>
+        <source>the cell is closed</source>
+        <translation>سلول کاری بسته شد</translation>
     </message>
 </context>
 <context>
