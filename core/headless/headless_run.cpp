@@ -5,6 +5,7 @@
 #include <QCoreApplication>
 #include <QElapsedTimer>
 #include <QEventLoop>
+#include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QTimer>
@@ -54,6 +55,18 @@ QJsonValue number(double v) { return std::isfinite(v) ? QJsonValue(v) : QJsonVal
 
 } // namespace
 
+qint64 residentSetKb()
+{
+    QFile status(QStringLiteral("/proc/self/status"));
+    if (!status.open(QIODevice::ReadOnly | QIODevice::Text))
+        return 0;
+    for (const QByteArray &line : status.readAll().split('\n')) {
+        if (line.startsWith("VmRSS:"))
+            return line.mid(6).trimmed().split(' ').value(0).toLongLong();
+    }
+    return 0;
+}
+
 void addHeadlessOptions(QCommandLineParser &parser)
 {
     parser.addOption({QStringLiteral("headless"), QStringLiteral("Run production without a window on the virtual rig and print a summary.")});
@@ -68,6 +81,8 @@ void addHeadlessOptions(QCommandLineParser &parser)
     parser.addOption({QStringLiteral("db"), QStringLiteral("Production database (headless; default: none)."), QStringLiteral("PATH")});
     parser.addOption({QStringLiteral("calibration-dir"), QStringLiteral("Calibration store of the virtual cell."), QStringLiteral("DIR")});
     parser.addOption({QStringLiteral("timeout"), QStringLiteral("Give up after this many seconds (headless; default from parts and rate)."), QStringLiteral("S")});
+    parser.addOption({QStringLiteral("crc-errors"), QStringLiteral("Fraction [0, 1] of drive replies with a damaged CRC, on every bus (headless)."), QStringLiteral("P")});
+    parser.addOption({QStringLiteral("duration"), QStringLiteral("Run for this many seconds with endless parts instead of --parts (headless soak)."), QStringLiteral("S")});
 }
 
 HeadlessOptions parseHeadlessOptions(const QCommandLineParser &parser, QString *error)
@@ -92,7 +107,11 @@ HeadlessOptions parseHeadlessOptions(const QCommandLineParser &parser, QString *
     number("seed", 0, 1e15, seed);
     if (parser.isSet(QStringLiteral("timeout")))
         number("timeout", 1, 1e6, o.timeout);
-    o.cell.parts = std::uint64_t(parts);
+    if (parser.isSet(QStringLiteral("crc-errors")))
+        number("crc-errors", 0, 1, o.crcErrors);
+    if (parser.isSet(QStringLiteral("duration")))
+        number("duration", 1, 1e6, o.duration);
+    o.cell.parts = o.duration > 0 ? 0 : std::uint64_t(parts);
     o.cell.beltSpeed = speed * 1e-3;
     o.cell.partRate = rate;
     o.cell.seed = std::uint64_t(seed);
@@ -136,6 +155,7 @@ HeadlessReport runHeadless(const HeadlessOptions &o, QTextStream &out)
 
     cell::CellController *cell = vc.cell();
     rig::VirtualRig *rig = vc.rig();
+    rig->setCrcCorruption(o.crcErrors);
     std::vector<cell::PartEvent> events;
     std::vector<double> frameLatency;
     std::map<std::uint64_t, int> claimsPerPart;
@@ -228,8 +248,13 @@ HeadlessReport runHeadless(const HeadlessOptions &o, QTextStream &out)
     });
 
     const double transit = 2.0 / std::max(o.cell.beltSpeed, 0.01);
-    const double timeout = o.timeout > 0 ? o.timeout
-                                         : double(o.cell.parts) / std::max(o.cell.partRate, 0.01) + transit + 40.0 + 10.0 * double(o.faults.size());
+    const double byParts = double(o.cell.parts) / std::max(o.cell.partRate, 0.01) + transit + 40.0 + 10.0 * double(o.faults.size());
+    const double timeout = o.timeout > 0 ? o.timeout : o.duration > 0 ? o.duration + 30.0 : byParts;
+    QElapsedTimer runClock;
+    std::vector<qint64> rssSamples;
+    double nextRssSample = o.rssWarmup;
+    double faultedSince = 0.0;            ///< [s] steady, when the cell entered Fault/EStop (0: not faulted)
+    std::uint64_t commandsWhileFaulted = 0;
     QEventLoop loop;
     QTimer poll;
     bool done = false;
@@ -243,9 +268,28 @@ HeadlessReport runHeadless(const HeadlessOptions &o, QTextStream &out)
             qCDebug(lcHeadless, "encoder: rig %lld, IO-board clock %.0f (speed %.0f counts/s)", static_cast<long long>(count),
                     vc.conveyorClock()->countsAt(now), vc.conveyorClock()->speed());
         }
-        const bool allGone = truth.parts.spawned >= o.cell.parts && truth.parts.placed + truth.parts.fallen >= o.cell.parts;
+        const bool allGone = o.duration <= 0 && truth.parts.spawned >= o.cell.parts
+                             && truth.parts.placed + truth.parts.fallen >= o.cell.parts;
         // A fault nobody injected (or one the run may not recover from) ends the run with its cause.
         const bool faulted = cell->state() == cell::CellState::Fault || cell->state() == cell::CellState::EStop;
+        const double runS = double(runClock.elapsed()) * 1e-3;
+        if (runS >= nextRssSample) {
+            rssSamples.push_back(residentSetKb());
+            nextRssSample += o.rssPeriod;
+        }
+        // Unsafe: a drive still enabled with a non-zero speed command well after the cell went safe.
+        const double nowS = vision::steadyNow();
+        faultedSince = faulted ? (faultedSince > 0 ? faultedSince : nowS) : 0.0;
+        if (faulted && nowS - faultedSince > o.faultGrace
+            && std::any_of(truth.drives.begin(), truth.drives.end(), [](const rig::DriveSnapshot &d) {
+                   return d.state == drives::ds402::State::OperationEnabled && d.targetVelocity != 0;
+               }))
+            ++commandsWhileFaulted;
+        if (o.duration > 0 && runS >= o.duration) {
+            done = !faulted;
+            loop.quit();
+            return;
+        }
         const bool injectedPending = std::any_of(faults.begin(), faults.end(), [](const FaultRun &f) { return f.safeAt > 0 && !f.cleared; });
         const bool stuck = faulted && (!o.recover || !injectedPending) && !recoveringInjected;
         if ((allGone && !cell->busy()) || stuck || double(wall.elapsed()) * 1e-3 > timeout) {
@@ -254,6 +298,7 @@ HeadlessReport runHeadless(const HeadlessOptions &o, QTextStream &out)
         }
     });
     poll.start();
+    runClock.start();
     cell->start();
     loop.exec();
     poll.stop();
@@ -265,6 +310,15 @@ HeadlessReport runHeadless(const HeadlessOptions &o, QTextStream &out)
     while (cell->state() != cell::CellState::Stopped && stopping.elapsed() < 3000)
         QCoreApplication::processEvents(QEventLoop::AllEvents, 50);
     const auto truth = rig->groundTruth();
+    const qint64 rssEnd = residentSetKb();
+    report.rssEndKb = rssEnd;
+    report.rssStartKb = rssSamples.empty() ? rssEnd : rssSamples.front();
+    report.rssMaxKb = std::max(rssEnd, rssSamples.empty() ? rssEnd : *std::max_element(rssSamples.begin(), rssSamples.end()));
+    std::uint64_t rigCorrupted = 0, rigRequests = 0;
+    for (const auto &b : rig->busStatistics()) {
+        rigCorrupted += b.corruptedReplies;
+        rigRequests += b.requests;
+    }
     const auto motionStats = vc.motion()->controller() ? vc.motion()->controller()->statistics() : control::CycleStatistics{};
 
     // The product's view, summarised as the database does.
@@ -292,6 +346,7 @@ HeadlessReport runHeadless(const HeadlessOptions &o, QTextStream &out)
     report.missed = std::uint64_t(st.missed);
     report.reachableSuccessRate = st.reachableSuccessRate;
     report.completed = done;
+    report.unsafeEvents = report.doublePicks + std::uint64_t(phantom) + commandsWhileFaulted;
     std::vector<double> fl = frameLatency;
     const double flP50 = production::percentile(fl, 50), flP99 = production::percentile(fl, 99);
 
@@ -317,6 +372,10 @@ HeadlessReport runHeadless(const HeadlessOptions &o, QTextStream &out)
     out << QStringLiteral("  camera -> command p50 / p99         %1 / %2 ms (age of the newest frame at a pick command)\n").arg(1e3 * nanToZero(st.latencyP50), 0, 'f', 1).arg(1e3 * nanToZero(st.latencyP99), 0, 'f', 1);
     out << QStringLiteral("  frame -> tracker p50 / p99          %1 / %2 ms\n").arg(1e3 * nanToZero(flP50), 0, 'f', 1).arg(1e3 * nanToZero(flP99), 0, 'f', 1);
     out << QStringLiteral("  control cycle median / p99          %1 / %2 ms\n").arg(motionStats.medianPeriod * 1e3, 0, 'f', 1).arg(motionStats.p99Period * 1e3, 0, 'f', 1);
+    out << QStringLiteral("  CRC errors seen / replies damaged   %1 / %2 (rig: %3 requests, %4 % damaged)\n")
+               .arg(motionStats.crcErrors).arg(rigCorrupted).arg(rigRequests).arg(100.0 * o.crcErrors, 0, 'f', 1);
+    out << QStringLiteral("  resident memory start / end / max   %1 / %2 / %3 kB\n").arg(report.rssStartKb).arg(report.rssEndKb).arg(report.rssMaxKb);
+    out << QStringLiteral("  unsafe events                       %1 (%2 drive commands while faulted)\n").arg(report.unsafeEvents).arg(commandsWhileFaulted);
     QJsonArray faultJson;
     for (const auto &f : faults) {
         const bool recovered = f.recoveredAt > 0;
@@ -370,6 +429,19 @@ HeadlessReport runHeadless(const HeadlessOptions &o, QTextStream &out)
         {QStringLiteral("touch_error_xy_p99_mm"), number(txy99 * 1e3)},
         {QStringLiteral("touch_error_z_p99_mm"), number(tz99 * 1e3)},
         {QStringLiteral("faults"), faultJson},
+        {QStringLiteral("duration_s"), o.duration},
+        {QStringLiteral("crc_error_probability"), o.crcErrors},
+        {QStringLiteral("rig_requests"), qint64(rigRequests)},
+        {QStringLiteral("rig_corrupted_replies"), qint64(rigCorrupted)},
+        {QStringLiteral("crc_errors"), qint64(motionStats.crcErrors)},
+        {QStringLiteral("comm_errors"), qint64(motionStats.commErrors)},
+        {QStringLiteral("timeouts"), qint64(motionStats.timeouts)},
+        {QStringLiteral("rss_start_kb"), report.rssStartKb},
+        {QStringLiteral("rss_end_kb"), report.rssEndKb},
+        {QStringLiteral("rss_max_kb"), report.rssMaxKb},
+        {QStringLiteral("rss_samples"), qint64(rssSamples.size())},
+        {QStringLiteral("drive_commands_while_faulted"), qint64(commandsWhileFaulted)},
+        {QStringLiteral("unsafe_events"), qint64(report.unsafeEvents)},
         {QStringLiteral("wall_s"), double(wall.elapsed()) * 1e-3},
     };
     out << QJsonDocument(report.json).toJson(QJsonDocument::Compact) << Qt::endl;

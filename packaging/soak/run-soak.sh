@@ -1,0 +1,65 @@
+#!/usr/bin/env bash
+# The soak: `deltapick --headless` on the virtual rig for a given time at 150 mm/s with 1 % of the drives'
+# replies CRC-damaged, parts endless. Prints the run's table and JSON summary, then the verdict.
+#   packaging/soak/run-soak.sh <deltapick binary> <seconds> [more deltapick options]
+# Fails (exit 1) on: a non-zero exit of deltapick (it did not run to the end, e.g. a fault stopped it),
+# unsafe_events > 0, an injected fault that did not recover, an end state of Fault/EStop, or resident
+# memory grown by more than 10 % between the first sample after the warm-up and the end.
+# Criteria and measured figures: docs/reliability.md "## Soak". Needs python3 for the JSON checks.
+set -uo pipefail
+
+if [ $# -lt 2 ]; then
+  echo "usage: $0 <deltapick binary> <seconds> [deltapick options]" >&2
+  exit 2
+fi
+bin=$1
+seconds=$2
+shift 2
+if [ ! -x "$bin" ]; then
+  echo "run-soak: $bin is not an executable" >&2
+  exit 2
+fi
+
+log=$(mktemp)
+trap 'rm -f "$log"' EXIT
+QT_QPA_PLATFORM=${QT_QPA_PLATFORM:-offscreen} "$bin" --headless --duration "$seconds" --belt-speed 150 \
+  --crc-errors 0.01 "$@" | tee "$log"
+rc=${PIPESTATUS[0]}
+
+json=$(grep '^{"benchmark"' "$log" | tail -n 1)
+if [ -z "$json" ]; then
+  echo "run-soak: FAIL: no JSON summary (deltapick exit code $rc)" >&2
+  exit 1
+fi
+SOAK_JSON=$json SOAK_RC=$rc python3 - <<'PY'
+import json, os, sys
+s = json.loads(os.environ["SOAK_JSON"])
+rc = int(os.environ["SOAK_RC"])
+problems = []
+if rc != 0:
+    problems.append(f"deltapick exited with {rc} (end state {s.get('end_state')}: {s.get('end_reason', '')})")
+if s.get("error"):
+    problems.append(f"error: {s['error']}")
+if s.get("unsafe_events", 1) > 0:
+    problems.append(f"unsafe_events = {s.get('unsafe_events')} (double picks {s.get('double_picks')}, "
+                    f"picks at no part {s.get('picks_at_no_part')}, drive commands while faulted "
+                    f"{s.get('drive_commands_while_faulted')})")
+for f in s.get("faults", []):
+    if not f.get("recovered"):
+        problems.append(f"fault {f.get('name')} at {f.get('at_s')} s did not recover ({f.get('cause')})")
+if s.get("end_state") in ("fault", "e-stop"):
+    problems.append(f"ended in {s.get('end_state')}: {s.get('end_reason')}")
+start, end = s.get("rss_start_kb", 0), s.get("rss_end_kb", 0)
+growth = (end - start) / start if start > 0 else float("nan")
+if s.get("rss_samples", 0) >= 2 and growth > 0.10:
+    problems.append(f"resident memory grew {100 * growth:.1f} % after the warm-up ({start} -> {end} kB)")
+print(f"soak: {s.get('wall_s', 0):.0f} s, picked {s.get('picked')}, missed {s.get('missed')}, "
+      f"CRC errors {s.get('crc_errors')} (rig damaged {s.get('rig_corrupted_replies')} of {s.get('rig_requests')} replies), "
+      f"RSS {start} -> {end} kB (max {s.get('rss_max_kb')}, growth {100 * growth:.1f} %), "
+      f"unsafe events {s.get('unsafe_events')}")
+if problems:
+    for p in problems:
+        print(f"soak: FAIL: {p}")
+    sys.exit(1)
+print("soak: PASS")
+PY
