@@ -257,17 +257,26 @@ void MotionController::processReads()
             if (!raw) {
                 ++m_cycleErrors;
                 timeouts += r.error == drivebus::TransactionError::Timeout ? 1 : 0;
-                ++rt.misses;
                 lastError = r.message;
-                if (rt.misses >= m_config.missedCyclesLimit)
-                    missingDrive = QStringLiteral("%1 stopped answering (%2 cycles: %3)")
-                                       .arg(driveName(b, r.drive)).arg(rt.misses).arg(r.message);
+                if (r.error == drivebus::TransactionError::Protocol && r.crcErrors > 0) {
+                    ++rt.corrupted; // it answered: alive, the line is noisy
+                    if (rt.corrupted >= m_config.corruptedCyclesLimit)
+                        missingDrive = QStringLiteral("%1: %2 answers in a row failed their CRC (check the RS485 wiring, "
+                                                      "termination and shielding)")
+                                           .arg(driveName(b, r.drive)).arg(rt.corrupted);
+                } else {
+                    ++rt.misses;
+                    if (rt.misses >= m_config.missedCyclesLimit)
+                        missingDrive = QStringLiteral("%1 stopped answering (%2 cycles: %3)")
+                                           .arg(driveName(b, r.drive)).arg(rt.misses).arg(r.message);
+                }
                 const int joint = cfg.drives[r.drive].joint;
                 q[joint] += m_lastCommand[joint] * std::max(0.0, m_sampleTime - previousSample); // extrapolate one cycle
                 continue;
             }
             ++answered;
             rt.misses = 0;
+            rt.corrupted = 0;
             const std::int64_t extended = rt.hasRaw ? drivebus::unwrapCounter(*raw, rt.raw) : std::int64_t(*raw);
             rt.raw = extended;
             rt.hasRaw = true;

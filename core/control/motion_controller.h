@@ -108,6 +108,7 @@ private:
         std::int64_t raw = 0;      ///< unwrapped increments
         bool hasRaw = false;
         int misses = 0;            ///< consecutive failed transactions
+        int corrupted = 0;         ///< consecutive cycles whose answer failed its CRC
         double sampleTime = 0.0;   ///< [s since start]
     };
     enum class Phase { Idle, Read, Write, Sequence };

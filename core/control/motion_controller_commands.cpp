@@ -383,7 +383,7 @@ void MotionController::resetFault()
         return;
     for (auto &bus : m_drives)
         for (auto &d : bus)
-            d.misses = 0;
+            d.misses = d.corrupted = 0;
     queueSequence({[](const drivebus::DriveBusConfig &b) { return faultResetBatch(b); },
                    [](int, const TransactionResults &) { return QString(); }, [](bool, const QString &) {}});
     queueSequence({[](const drivebus::DriveBusConfig &b) { return statusBatch(b); },

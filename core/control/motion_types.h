@@ -35,6 +35,9 @@ struct MotionConfig
     QVector<drivebus::DriveBusConfig> buses;
     double followingErrorLimit = 0.10; ///< |q_d − q| that stops the robot [rad]; 0 = not checked
     int missedCyclesLimit = 2;         ///< consecutive failed transactions of one drive that fault it
+    /// Consecutive cycles in which one drive's answer failed its CRC that fault it. Such a drive is
+    /// alive (it answered), so noise on the line is given longer than silence before it stops the robot.
+    int corruptedCyclesLimit = 5;
     int statusPollEvery = 4;           ///< read one drive's statusword every N cycles (round robin)
     double stopDuration = 0.25;        ///< path-preserving stop: time to bring the path speed to 0 [s]
     double minCyclePeriod = 0.0;       ///< wait at least this long between cycle starts [s]; 0 = bus-synchronous

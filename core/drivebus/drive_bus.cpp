@@ -200,6 +200,48 @@ void DriveBus::sendNext(quint64 generation)
         return;
     }
     connect(reply, &QModbusReply::finished, this, [this, reply, index, generation] { handleReply(reply, index, generation); });
+    if (m_config.transport == BusTransport::RtuSerial) {
+        // Qt discards an answer that fails its CRC and waits out the whole timeout for another one
+        // that never comes: a cycle without commands to the drives in the middle of a move. The answer
+        // has arrived, so no late reply can follow; end the transaction now (outside Qt's handler).
+        connect(reply, &QModbusReply::intermediateErrorOccurred, this, [this, index, generation](QModbusDevice::IntermediateError e) {
+            if (e == QModbusDevice::ResponseCrcError)
+                QMetaObject::invokeMethod(this, [this, index, generation] { endCorrupted(index, generation); }, Qt::QueuedConnection);
+        });
+    }
+}
+
+void DriveBus::endCorrupted(int index, quint64 generation)
+{
+    if (generation != m_generation || !m_client)
+        return; // finished or replaced meanwhile
+    TransactionResult r = m_results.value(index);
+    r.replyTimeNs = nowNs();
+    r.crcErrors += 1;
+    r.error = TransactionError::Protocol;
+    r.message = QStringLiteral("the answer failed its CRC");
+    // A fresh client (the old one still waits for its answer) and an empty input buffer, then the rest
+    // of the batch after a guard of a few character times: the tail of a frame whose length byte was
+    // damaged may still be on the wire.
+    destroyClient();
+    if (!createClient()) {
+        qCWarning(lcDriveBus).noquote() << m_lastError;
+        m_pending = 0;
+        m_batch.clear();
+        emit connectionLost(m_lastError);
+        return;
+    }
+    const quint64 token = m_generation;
+    QTimer::singleShot(2, this, [this, index, r, token] {
+        if (token != m_generation || !m_client)
+            return;
+        if (auto *port = m_client->findChild<QSerialPort *>())
+            port->clear(QSerialPort::Input);
+        const bool more = m_pending > 1;
+        finishOne(index, r);
+        if (more)
+            sendNext(m_generation);
+    });
 }
 
 void DriveBus::handleReply(QModbusReply *reply, int index, quint64 generation)
@@ -246,7 +288,14 @@ void DriveBus::handleReply(QModbusReply *reply, int index, quint64 generation)
         break;
     }
     reply->deleteLater();
-    if (r.error == TransactionError::Timeout && m_config.transport == BusTransport::RtuSerial && m_client) {
+    const bool answeredCorrupted = r.crcErrors > 0 && r.mismatches == 0;
+    if (r.error == TransactionError::Timeout && answeredCorrupted && m_config.transport == BusTransport::RtuSerial && m_client) {
+        // The drive did answer, but its answer failed the CRC: no late reply is coming. Drop whatever
+        // is left of the corrupted frame and go on; replacing the client here would cost another
+        // timeout without a command to the drives, in the middle of a move.
+        if (auto *port = m_client->findChild<QSerialPort *>())
+            port->clear(QSerialPort::Input);
+    } else if (r.error == TransactionError::Timeout && m_config.transport == BusTransport::RtuSerial && m_client) {
         // A late reply may still come, and Qt would take it for the next answer. Drop the client at
         // once (it buffers what it reads), wait one more timeout for the reply to land, then open a
         // fresh client and flush the port's input before anything else is sent.

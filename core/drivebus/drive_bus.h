@@ -68,6 +68,7 @@ private:
     void destroyClient();
     /// Sends request m_next of the batch.
     void sendNext(quint64 generation);
+    void endCorrupted(int index, quint64 generation);
     void handleReply(QModbusReply *reply, int index, quint64 generation);
     void finishOne(int index, TransactionResult result);
 

@@ -26,7 +26,7 @@ QT_QPA_PLATFORM=${QT_QPA_PLATFORM:-offscreen} "$bin" --headless --duration "$sec
   --crc-errors 0.01 "$@" | tee "$log"
 rc=${PIPESTATUS[0]}
 
-json=$(grep '^{"benchmark"' "$log" | tail -n 1)
+json=$(grep '^{.*"benchmark":"cell-run"' "$log" | tail -n 1)
 if [ -z "$json" ]; then
   echo "run-soak: FAIL: no JSON summary (deltapick exit code $rc)" >&2
   exit 1

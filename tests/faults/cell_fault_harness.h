@@ -30,7 +30,7 @@ struct SafeSnapshot
 {
     bool conveyorZero = false;  ///< the belt's set-point voltage is 0
     bool valveClosed = false;   ///< the suction valve is closed
-    double maxJointSpeed = 0.0; ///< largest |joint speed| [rad/s]
+    double maxJointSpeed = 0.0; ///< largest |joint speed| [rad/s] (of the joints that can be commanded)
     double toolSpeed = 0.0;     ///< [m/s]
 };
 
@@ -72,6 +72,8 @@ public:
         CellController *c = m_cell->cell();
         QObject::connect(c, &CellController::stateChanged, &m_context, [this](CellState s, const QString &r) {
             m_transitions << QStringLiteral("%1: %2").arg(QLatin1String(deltapick::cell::cellStateName(s)), r);
+            if (s == CellState::Fault || s == CellState::EStop)
+                ++m_faultEpoch;
         });
         QObject::connect(c, &CellController::partDecided, &m_context, [this](const deltapick::cell::PartEvent &e) {
             ++m_decided;
@@ -105,14 +107,12 @@ public:
     [[nodiscard]] const QStringList &alarms() const { return m_alarms; }
     [[nodiscard]] const QStringList &transitions() const { return m_transitions; }
 
-    /// Parts the cup took hold of more than once (rig ground truth, seen every 5 ms).
-    [[nodiscard]] std::uint64_t doublePicks() const
-    {
-        std::uint64_t n = 0;
-        for (const auto &[id, holds] : m_holds)
-            n += holds > 1 ? holds - 1 : 0;
-        return n;
-    }
+    /// Parts the cup took hold of again with no fault since its previous hold (rig ground truth, seen
+    /// every 5 ms): a double pick. A part the fault made the cell let go of (the valve closes in the
+    /// safe state) rides on and may be picked again after the recovery: that is a re-pick, counted
+    /// apart.
+    [[nodiscard]] std::uint64_t doublePicks() const { return m_doubleHolds; }
+    [[nodiscard]] std::uint64_t repicksAfterFault() const { return m_repicks; }
 
     [[nodiscard]] bool waitForState(CellState state, int timeoutMs) const
     {
@@ -152,11 +152,14 @@ public:
         return QTest::qWaitFor([&] { return m_picked >= target; }, timeoutMs);
     }
 
-    [[nodiscard]] SafeSnapshot snapshot() const
+    /// `uncommandable`: a joint whose drive does not listen (-1: none), left out of maxJointSpeed.
+    [[nodiscard]] SafeSnapshot snapshot(int uncommandable = -1) const
     {
         SafeSnapshot s;
         const auto truth = rig().groundTruth();
-        s.maxJointSpeed = truth.mechanism.qd.cwiseAbs().maxCoeff();
+        for (int j = 0; j < 4; ++j)
+            if (j != uncommandable)
+                s.maxJointSpeed = std::max(s.maxJointSpeed, std::abs(truth.mechanism.qd[j]));
         s.toolSpeed = truth.mechanism.toolVelocity.head<3>().norm();
         rig().withCell([&](deltapick::rig::CellWorld &w) {
             s.conveyorZero = w.conveyor().setPoint() == 0.0;
@@ -171,7 +174,7 @@ public:
     }
 
     /// Injects and measures the time to the safe state (polled every ~2 ms), at most `timeoutMs`.
-    SafeTiming injectAndWaitSafe(const std::function<void()> &inject, int timeoutMs = 8000)
+    SafeTiming injectAndWaitSafe(const std::function<void()> &inject, int timeoutMs = 8000, int uncommandable = -1)
     {
         SafeTiming r;
         QElapsedTimer t;
@@ -184,7 +187,7 @@ public:
                 r.reason = cell().stateReason();
                 r.state = cell().state();
             }
-            const SafeSnapshot s = snapshot();
+            const SafeSnapshot s = snapshot(uncommandable);
             r.peakJointSpeed = std::max(r.peakJointSpeed, s.maxJointSpeed);
             if (f && s.conveyorZero && s.valveClosed && s.maxJointSpeed < kStoppedJointSpeed) {
                 r.safeMs = double(t.nsecsElapsed()) * 1e-6;
@@ -258,7 +261,8 @@ public:
             problems << QStringLiteral("%1 double picks (ground truth)").arg(doublePicks());
         if (!problems.isEmpty())
             return QStringLiteral("NO: %1").arg(problems.join(QStringLiteral("; ")));
-        return QStringLiteral("yes: DB %1 parts (%2 picked), %3 alarms, 0 double picks").arg(st.parts).arg(st.picked).arg(alarms.size());
+        return QStringLiteral("yes: DB %1 parts (%2 picked), %3 alarms, 0 double picks, %4 re-picked after a fault")
+            .arg(st.parts).arg(st.picked).arg(alarms.size()).arg(m_repicks);
     }
 
     [[nodiscard]] deltapick::control::CycleStatistics motionStatistics() const
@@ -274,8 +278,16 @@ private:
     {
         std::uint64_t held = 0;
         rig().withCell([&](deltapick::rig::CellWorld &w) { held = w.suction().heldPart(); });
-        if (held != 0 && held != m_lastHeld)
-            ++m_holds[held];
+        if (held != 0 && held != m_lastHeld) {
+            const auto it = m_holdEpoch.find(held);
+            if (it != m_holdEpoch.end()) {
+                if (it->second == m_faultEpoch)
+                    ++m_doubleHolds;
+                else
+                    ++m_repicks;
+            }
+            m_holdEpoch[held] = m_faultEpoch;
+        }
         m_lastHeld = held;
     }
 
@@ -290,7 +302,10 @@ private:
     QStringList m_transitions;
     QStringList m_startFaults;
     QStringList m_spurious;
-    std::map<std::uint64_t, std::uint64_t> m_holds; ///< part id → times the cup took hold of it
+    std::map<std::uint64_t, std::uint64_t> m_holdEpoch; ///< part id → fault epoch of its last hold
+    std::uint64_t m_faultEpoch = 0;                     ///< faults and e-stops so far
+    std::uint64_t m_doubleHolds = 0;
+    std::uint64_t m_repicks = 0;
     std::uint64_t m_lastHeld = 0;
 };
 

@@ -56,12 +56,13 @@ private:
 
     /// The common part of a faulting row: inject, safe state, message, (clear), recover, data.
     void faultRow(const QString &name, const std::function<void()> &inject, const QString &expected,
-                  const std::function<void()> &clear, const QString &notes = {})
+                  const std::function<void()> &clear, const QString &notes = {}, int uncommandable = -1)
     {
         const QString running = m_h.ensureRunning();
         QVERIFY2(running == QLatin1String("yes"), qPrintable(running));
         const auto spuriousBefore = m_h.spuriousFaults().size();
-        const auto t = m_h.injectAndWaitSafe(inject);
+        const auto t = m_h.injectAndWaitSafe(inject, 8000, uncommandable);
+        const double silentSpeed = uncommandable >= 0 ? std::abs(m_h.rig().groundTruth().mechanism.qd[uncommandable]) : 0.0;
         FaultRow row{name, t.safeMs, t.reason, {}, {}, notes};
         QTest::qWait(300);
         if (clear)
@@ -69,8 +70,13 @@ private:
         QTest::qWait(300);
         row.recovers = m_h.recoverAndResume();
         row.dataIntact = m_h.dataCheck();
+        QString rowNotes = notes;
+        if (uncommandable >= 0)
+            rowNotes += QStringLiteral("joint %1's drive does not listen and keeps its last command (%2 rad/s when the others stood "
+                                       "still): only the hardware e-stop chain stops it (docs/hardware-guide.md)")
+                            .arg(uncommandable + 1).arg(silentSpeed, 0, 'f', 2);
         row.notes = QStringLiteral("%1cell faulted after %2 ms, peak joint speed %3 rad/s; %4 other fault(s) while resuming")
-                        .arg(notes.isEmpty() ? QString() : notes + QStringLiteral("; "))
+                        .arg(rowNotes.isEmpty() ? QString() : rowNotes + QStringLiteral("; "))
                         .arg(t.cellMs, 0, 'f', 0).arg(t.peakJointSpeed, 0, 'f', 2)
                         .arg(m_h.spuriousFaults().size() - spuriousBefore);
         m_rows.push_back(row);
@@ -145,7 +151,7 @@ private slots:
     void driveStopsAnswering()
     {
         faultRow(QStringLiteral("drive 1 stops answering"), [&] { m_h.rig().setDriveSilent(0, true); }, QStringLiteral("stopped answering"),
-                 [&] { m_h.rig().setDriveSilent(0, false); });
+                 [&] { m_h.rig().setDriveSilent(0, false); }, {}, 0);
     }
 
     void driveAlarm()
