@@ -4,6 +4,7 @@
 // store keeps each step with date, inputs and residuals, refuses missing, corrupt, old or outdated steps.
 #include "vision_test_support.h"
 
+#include "core/vision/calibration/calibration_json.h"
 #include "core/vision/calibration/calibration_store.h"
 #include "core/vision/calibration/registration.h"
 
@@ -304,6 +305,24 @@ private slots:
         file.write(QJsonDocument(o).toJson());
         file.close();
         QVERIFY(store.loadIntrinsics().error.contains(QStringLiteral("version 2")));
+    }
+
+    void imagePointBeyondFloat_isRefused()
+    {
+        // Found by fuzz_calibration: a view point of 4e104 px was accepted, stored as float (inf) and
+        // written back as null, so the file did not survive its own round trip.
+        StepJson j;
+        j.inputs = QJsonObject{{QStringLiteral("board"), QJsonObject{{QStringLiteral("cols"), 9}, {QStringLiteral("rows"), 6},
+                                                                      {QStringLiteral("squareSize"), 0.02}}},
+                               {QStringLiteral("imageSize"), QJsonArray{640, 480}},
+                               {QStringLiteral("views"), QJsonArray{QJsonArray{QJsonArray{4e104, 124.4}, QJsonArray{10.0, 20.0}}}}};
+        j.result = QJsonObject{{QStringLiteral("cameraMatrix"), QJsonArray{QJsonArray{627.4, 0, 324.3}, QJsonArray{0, 628.1, 237.9}, QJsonArray{0, 0, 1}}},
+                               {QStringLiteral("distortion"), QJsonArray{-0.12, 0.048, 0.0004, 0.0003, 0}}};
+        j.residuals = QJsonObject{{QStringLiteral("coverage"), 0.6}, {QStringLiteral("perViewRms"), QJsonArray{0.07}}, {QStringLiteral("rms"), 0.07}};
+        IntrinsicsCalibration c{};
+        QStringList errors;
+        QVERIFY(!fromJson(j, c, errors));
+        QVERIFY2(errors.join(QLatin1Char('\n')).contains(QStringLiteral("inputs.views[0][0]")), qPrintable(errors.join(QLatin1Char('\n'))));
     }
 };
 

@@ -170,6 +170,13 @@ public:
         for (qsizetype i = 0; i < a.size(); ++i) {
             if (!array(a[i], QStringLiteral("%1[%2]").arg(field).arg(i), 2, p))
                 return;
+            // Image points are stored as float: a value beyond any image would become infinite.
+            constexpr double kMaxPixel = 1e6;
+            if (!(std::abs(p[0]) <= kMaxPixel && std::abs(p[1]) <= kMaxPixel)) {
+                fail(QStringLiteral("%1[%2]").arg(field).arg(i),
+                     QStringLiteral("(%1, %2) px lies outside any image (|x|, |y| ≤ 1e6 px)").arg(p[0]).arg(p[1]));
+                return;
+            }
             pts.emplace_back(float(p[0]), float(p[1]));
         }
     }
