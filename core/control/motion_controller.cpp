@@ -289,6 +289,7 @@ void MotionController::processReads()
             q[drive.joint] = drivebus::jointAngleFromIncrements(drive, extended);
         }
     }
+    m_sampleFresh = fresh;
     m_stats.addErrors(m_cycleErrors, crc, timeouts);
     m_sampleTime = samples > 0 ? sampleSum / samples : now();
     for (double &t : m_jointSampleTime) {
@@ -472,10 +473,16 @@ void MotionController::computeCommands(double period)
             const double hj = std::clamp(m_jointHorizon[std::size_t(j)], 0.0, 2.0 * period);
             u[j] = m_controllers[std::size_t(j)].update({qd[j], qdNext[j], qdAfter[j], m_q[j], period, hj});
         }
-        const double followingError = (qd - m_q).cwiseAbs().maxCoeff();
+        // Measured joints only: a joint whose answer was lost this cycle holds an extrapolated angle,
+        // and an extrapolation is not a following error.
+        int joint = 0;
+        double followingError = 0.0;
+        for (int j = 0; j < 4; ++j)
+            if (m_sampleFresh[std::size_t(j)] && std::abs(qd[j] - m_q[j]) > followingError) {
+                followingError = std::abs(qd[j] - m_q[j]);
+                joint = j;
+            }
         if (m_config.followingErrorLimit > 0.0 && followingError > m_config.followingErrorLimit) {
-            int joint = 0;
-            (qd - m_q).cwiseAbs().maxCoeff(&joint);
             raiseFault(QStringLiteral("following error on joint %1: %2 rad (limit %3 rad)")
                            .arg(joint + 1).arg(qd[joint] - m_q[joint], 0, 'f', 4).arg(m_config.followingErrorLimit, 0, 'f', 3),
                        false);

@@ -171,6 +171,7 @@ private:
     kinematics::Pose m_holdPose;
     Eigen::Vector4d m_command = Eigen::Vector4d::Zero();
     Eigen::Vector4d m_lastCommand = Eigen::Vector4d::Zero();
+    std::array<bool, 4> m_sampleFresh{true, true, true, true}; ///< joints measured in the last cycle
     double m_sampleTime = 0.0;
     double m_lastSampleTime = -1.0;
     double m_lastCycleStart = -1.0;
