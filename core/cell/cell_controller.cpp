@@ -315,14 +315,8 @@ void CellController::advanceStart()
         return waiting(QStringLiteral("connecting the drives"));
     case MotionState::Connected:
         if (m_startStep <= 1) {
-            const kinematics::Pose home = m_config.homePose;
-            const bool referenced = m_referenced;
-            m_dev.motion->invoke([home, referenced](control::MotionController &c) {
-                if (!referenced)
-                    c.referenceAt(home);
-                c.enableDrives();
-            });
-            m_lastTarget = home;
+            requestReferenceAndEnable();
+            m_lastTarget = m_config.homePose;
             m_startStep = 2;
         }
         return waiting(QStringLiteral("referencing and enabling the drives"));
@@ -357,6 +351,17 @@ void CellController::advanceStart()
     setState(CellState::Running, QStringLiteral("running at %1 m/s (measured %2 m/s)").arg(m_config.beltSpeed, 0, 'f', 3).arg(measured, 0, 'f', 3));
 }
 
+void CellController::requestReferenceAndEnable()
+{
+    const kinematics::Pose home = m_config.homePose;
+    const bool referenced = m_referenced;
+    m_dev.motion->invoke([home, referenced](control::MotionController &c) {
+        if (!referenced)
+            c.referenceAt(home);
+        c.enableDrives();
+    });
+}
+
 void CellController::advanceRecovery()
 {
     const double now = vision::steadyNow();
@@ -386,13 +391,7 @@ void CellController::advanceRecovery()
         // Also after a fault reset (step 3): an e-stop leaves the drives disabled, and a reset that
         // overtook the e-stop's own state report must not leave them so.
         if (m_startStep != 2) {
-            const bool referenced = m_referenced;
-            const kinematics::Pose home = m_config.homePose;
-            m_dev.motion->invoke([referenced, home](control::MotionController &c) {
-                if (!referenced)
-                    c.referenceAt(home);
-                c.enableDrives();
-            });
+            requestReferenceAndEnable();
             m_startStep = 2;
         }
         return;

@@ -158,6 +158,8 @@ private:
     void tick();
     void advanceStart();
     void advanceRecovery();
+    /// Referencing at the home pose (unless done since the drives connected), then enable.
+    void requestReferenceAndEnable();
     /// Enter Manual once the IO board and the drives are up (called from tick while entering).
     void advanceManualEntry();
     /// Leaves Manual for Starting (start()): valve closed, conveyor stopped, tracker cleared.

@@ -71,13 +71,7 @@ void CellController::advanceManualEntry()
         return waiting(QStringLiteral("manual: connecting the drives"));
     case MotionState::Connected:
         if (m_startStep <= 1) {
-            const kinematics::Pose home = m_config.homePose;
-            const bool referenced = m_referenced;
-            m_dev.motion->invoke([home, referenced](control::MotionController &c) {
-                if (!referenced)
-                    c.referenceAt(home);
-                c.enableDrives();
-            });
+            requestReferenceAndEnable();
             m_startStep = 2;
         }
         return waiting(QStringLiteral("manual: referencing and enabling the drives"));

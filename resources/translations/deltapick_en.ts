@@ -1916,10 +1916,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Settings saved to %1. The virtual cell keeps its simulated hardware; real drives, camera and gains take effect at the next start.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Calibration saved to %1; the cell is reopened with it.</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1937,6 +1933,10 @@
     </message>
     <message>
         <source>Follow the system</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Settings saved to %1. The virtual cell runs on its own simulated hardware and does not use them; colour changes made here apply to the open cell&apos;s camera at once.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -1915,10 +1915,6 @@
         <translation>&amp;زبان</translation>
     </message>
     <message>
-        <source>Settings saved to %1. The virtual cell keeps its simulated hardware; real drives, camera and gains take effect at the next start.</source>
-        <translation>تنظیمات در %1 ذخیره شد. سلول کاری مجازی سخت‌افزار شبیه‌سازی‌شدهٔ خود را نگه می‌دارد؛ درایوها، دوربین و ضرایب واقعی از اجرای بعدی اعمال می‌شوند.</translation>
-    </message>
-    <message>
         <source>Calibration saved to %1; the cell is reopened with it.</source>
         <translation>کالیبراسیون در %1 ذخیره شد؛ سلول کاری با آن دوباره باز می‌شود.</translation>
     </message>
@@ -1937,6 +1933,10 @@
     <message>
         <source>Follow the system</source>
         <translation>پیروی از سیستم</translation>
+    </message>
+    <message>
+        <source>Settings saved to %1. The virtual cell runs on its own simulated hardware and does not use them; colour changes made here apply to the open cell&apos;s camera at once.</source>
+        <translation>تنظیمات در %1 ذخیره شد. سلول کاری مجازی روی سخت‌افزار شبیه‌سازی‌شدهٔ خود کار می‌کند و از آن‌ها استفاده نمی‌کند؛ تغییرات رنگ که این‌جا انجام شود بی‌درنگ روی دوربین سلول کاری باز اعمال می‌شود.</translation>
     </message>
 </context>
 <context>

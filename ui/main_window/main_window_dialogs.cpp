@@ -29,8 +29,8 @@ QDialog *MainWindow::openSettings(bool exec)
     connect(dialog, &SettingsDialog::configSaved, this, [this, path](const config::AppConfig &saved) {
         m_startup.config = saved;
         m_startup.path = path;
-        statusBar()->showMessage(tr("Settings saved to %1. The virtual cell keeps its simulated hardware; real drives, "
-                                    "camera and gains take effect at the next start.")
+        statusBar()->showMessage(tr("Settings saved to %1. The virtual cell runs on its own simulated hardware and does "
+                                    "not use them; colour changes made here apply to the open cell's camera at once.")
                                      .arg(path),
                                  10000);
     });
