@@ -24,7 +24,13 @@ GoalPostShape::GoalPostShape(const GoalPostSpec &spec)
 {
     const Pose &a = spec.start, &b = spec.end;
     m_zTop = std::max(a.z, b.z) + spec.liftHeight;
-    const double hu = m_zTop - a.z, hd = m_zTop - b.z;
+    // A vertical phase shorter than kRoundOffHeight gets no window of its own: its window would be
+    // ~√h wide, so its jerk would grow as h^(-1/2) and a move between two poses whose heights differ
+    // by round-off (1e-13 m) would be timed at seconds. The tool then starts (or ends) that height
+    // step at once: below a micrometre, less than one encoder count of any arm.
+    constexpr double kRoundOffHeight = 1e-6;
+    const double hu = m_zTop - a.z >= kRoundOffHeight ? m_zTop - a.z : 0.0;
+    const double hd = m_zTop - b.z >= kRoundOffHeight ? m_zTop - b.z : 0.0;
     const double across = std::max(std::hypot(b.x - a.x, b.y - a.y), spec.rotationRadius * std::abs(b.phi - a.phi));
     const double cv = lawPeaks(spec.verticalLaw).acceleration, ch = lawPeaks(spec.horizontalLaw).acceleration;
     const double tu = std::sqrt(cv * hu), td = std::sqrt(cv * hd), th = std::sqrt(ch * across);

@@ -18,7 +18,9 @@
 /// peak coefficient Ca gets a weight √(Ca d) (the duration that gives unit peak acceleration). The
 /// stroke's distance is max(horizontal distance, rotationRadius · |Δφ|). With weights Tu, Th, Td
 /// the cycle is (1 − o)(Tu + Td) + Th, normalised to 1. The overlap is capped at Th / (Tu + Td) so
-/// the descent never starts before the lift has ended (effectiveOverlap()).
+/// the descent never starts before the lift has ended (effectiveOverlap()). A lift or descent below
+/// a micrometre (round-off between two poses at one height) gets no window: it is stepped at τ = 0
+/// (or τ = 1), which keeps a level move as fast as an exactly level one.
 
 #include "core/motion/motion_law.h"
 #include "core/motion/result.h"

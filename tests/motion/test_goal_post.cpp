@@ -198,6 +198,39 @@ private slots:
             QVERIFY(shape->sampleShape(k / 2000.0).pose.z >= spec.start.z);
     }
 
+    void roundOffHeight_doesNotStretchTheMove_data()
+    {
+        QTest::addColumn<double>("dz");
+        QTest::newRow("1e-13 m") << 1e-13;
+        QTest::newRow("1e-10 m") << 1e-10;
+        QTest::newRow("5e-7 m") << 5e-7;
+        QTest::newRow("-1e-12 m") << -1e-12;
+    }
+    void roundOffHeight_doesNotStretchTheMove()
+    {
+        // A manual move across at one height starts at the forward kinematics of the held joints,
+        // which differs from the target height by round-off. The lift of 1e-13 m was a phase of
+        // width ~sqrt(h) whose jerk grows as h^(-1/2): a 30 mm move was timed at 22 s (CI, session 3).
+        QFETCH(double, dz);
+        const auto kin = motiontest::kinematicsFor(int(deltapick::kinematics::PlatformKind::ArticulatedPlate));
+        const JointLimits lim = JointLimits::from(DriveTrain{});
+        GoalPostSpec level;
+        level.start = Pose{0.04, -0.03, -0.6726, 0.3};
+        level.end = Pose{0.01, -0.03, -0.6726, 0.3};
+        level.liftHeight = 0.0;
+        GoalPostSpec offByRoundOff = level;
+        offByRoundOff.start.z += dz;
+        const Result<GoalPostShape> a = GoalPostShape::create(level), b = GoalPostShape::create(offByRoundOff);
+        QVERIFY(a.ok() && b.ok());
+        const Result<TimeScaling> ta = minimumDuration(*a, kin, lim), tb = minimumDuration(*b, kin, lim);
+        QVERIFY2(ta.ok() && tb.ok(), (ta.message() + tb.message()).c_str());
+        QVERIFY2(tb->duration < 1.05 * ta->duration, qPrintable(describe("round-off height vs level", tb->duration, ta->duration)));
+        // The tool still never goes below either end.
+        for (int k = 0; k <= 1000; ++k)
+            QVERIFY(b->sampleShape(k / 1000.0).pose.z >= std::min(offByRoundOff.start.z, offByRoundOff.end.z));
+        QCOMPARE(b->sampleShape(1.0).pose.z, offByRoundOff.end.z);
+    }
+
     void standingStill_isAConstantShape()
     {
         GoalPostSpec spec;
