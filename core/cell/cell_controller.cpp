@@ -128,7 +128,9 @@ void CellController::start()
     }
     const QStringList problems = m_config.validate();
     if (!problems.isEmpty() || !m_dev.motion || !m_dev.io || !m_dev.capture || !m_dev.vision || !m_dev.clock) {
-        const QString why = problems.isEmpty() ? QStringLiteral("a device is missing") : problems.join(QStringLiteral("; "));
+        const QString why = !problems.isEmpty()          ? problems.join(QStringLiteral("; "))
+                            : !m_dev.missingReason.isEmpty() ? m_dev.missingReason
+                                                             : QStringLiteral("a device is missing");
         fault(QStringLiteral("cell"), QStringLiteral("cannot start: %1").arg(why));
         return;
     }
@@ -331,6 +333,9 @@ void CellController::advanceStart()
     if (m_dev.capture->state() != vision::CaptureWorker::State::Running)
         return waiting(QStringLiteral("waiting for the camera (%1)").arg(m_dev.capture->stateMessage()));
     if (!m_atWait && m_motion == Motion::None && m_motionState == MotionState::Enabled) {
+        // From the set-point the drives hold now: on hardware referenced by its zero offsets the robot
+        // starts wherever it was left, not at the home pose.
+        m_lastTarget = holdPose();
         if ((m_lastTarget.position() - m_config.waitPose.position()).norm() > 0.002 || std::abs(m_lastTarget.phi - m_config.waitPose.phi) > 0.01)
             moveTo(m_config.waitPose);
         m_atWait = true;
@@ -355,9 +360,12 @@ void CellController::requestReferenceAndEnable()
 {
     const kinematics::Pose home = m_config.homePose;
     const bool referenced = m_referenced;
-    m_dev.motion->invoke([home, referenced](control::MotionController &c) {
-        if (!referenced)
+    const bool atHome = m_config.referenceAtHome;
+    m_dev.motion->invoke([home, referenced, atHome](control::MotionController &c) {
+        if (!referenced && atHome)
             c.referenceAt(home);
+        else if (!referenced)
+            c.acceptStoredReference(); // the configured zero offsets
         c.enableDrives();
     });
 }

@@ -55,6 +55,9 @@ struct CellDevices
     vision::VisionWorker *vision = nullptr;
     /// Fed by the controller from the board's status; the capture worker latches frames with it.
     std::shared_ptr<ConveyorClock> clock;
+    /// Why a device above is missing, for the operator ("the calibration is not ready: …"). Production
+    /// needs every device; manual operation only the drives and the IO board.
+    QString missingReason;
 };
 
 struct CellCounters

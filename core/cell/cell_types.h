@@ -38,6 +38,10 @@ struct CellConfig
     PickPlannerSettings planner;
     std::vector<Bin> bins;             ///< one per class index (a class beyond the list uses the last bin)
     kinematics::Pose homePose;         ///< the robot's parking pose on its fixture: where it is referenced [m, rad]
+    /// true: the first enable after connecting references the drives with the robot at homePose (the
+    /// virtual rig starts parked there). false: the drives' configured zero offsets are the reference
+    /// (real hardware: taken once on the home fixture and saved, docs/control.md).
+    bool referenceAtHome = true;
     kinematics::Pose waitPose;         ///< where it waits at the start [m, rad]
     double safeLift = 0.05;            ///< recovery: rise this much above the current pose [m]
     double beltSpeed = 0.15;           ///< conveyor set-point [m/s]

@@ -5,5 +5,6 @@ deltapick_add_core_library(config
     config_migration.h config_migration.cpp
     bus_config_json.h bus_config_json.cpp
     device_sections.h device_sections.cpp
+    cell_sections.h cell_sections.cpp
     json_fields.h json_fields.cpp
   LINKS deltapick::kinematics deltapick::control deltapick::drivebus Qt6::Core)

@@ -135,9 +135,13 @@ ConfigLoadResult configFromJson(const QByteArray &json)
     readControllerSection(root, c.gains, errors, warnings);
     readCameraSection(root, c.camera, errors, warnings);
     readVisionSection(root, c.detectorParamsFile, errors, warnings);
+    readDeviceMode(root, c.devices, errors);
+    readIoBoardSection(root, c.ioBoard, errors, warnings);
+    readCellSection(root, c.cell, errors, warnings);
     root.reportUnknown({QStringLiteral("version"), QStringLiteral("geometry"), QStringLiteral("limits"),
                         QStringLiteral("driveTrain"), QStringLiteral("driveBuses"), QStringLiteral("controller"),
-                        QStringLiteral("camera"), QStringLiteral("vision")},
+                        QStringLiteral("camera"), QStringLiteral("vision"), QStringLiteral("devices"),
+                        QStringLiteral("ioBoard"), QStringLiteral("cell")},
                        warnings);
     if (errors.isEmpty()) {
         if (const auto e = kinematics::validate(c.geometry))
@@ -193,6 +197,9 @@ QByteArray configToJson(const AppConfig &c)
         {QStringLiteral("controller"), controllerToJson(c.gains)},
         {QStringLiteral("camera"), cameraToJson(c.camera)},
         {QStringLiteral("vision"), visionToJson(c.detectorParamsFile)},
+        {QStringLiteral("devices"), deviceModeKey(c.devices)},
+        {QStringLiteral("ioBoard"), ioBoardToJson(c.ioBoard)},
+        {QStringLiteral("cell"), cellToJson(c.cell)},
     };
     return QJsonDocument(top).toJson(QJsonDocument::Indented);
 }

@@ -7,11 +7,13 @@
 /// (QSaveFile). The format is described field by field in docs/configuration.md.
 ///
 /// Versions: 1 = geometry, limits, driveTrain; 2 adds driveBuses and the optional sections
-/// "controller", "camera" and "vision" (device_sections.h; missing = defaults). Older files load through
+/// "controller", "camera" and "vision" (device_sections.h), "devices", "ioBoard" and "cell"
+/// (cell_sections.h); a missing section takes its defaults. Older files load through
 /// migrateConfig(); the first save over a file of another version first copies it to
 /// backupPathFor(path, itsVersion).
 
 #include "core/config/bus_config_json.h"
+#include "core/config/cell_sections.h"
 #include "core/config/device_sections.h"
 #include "core/drivebus/bus_config.h"
 #include "core/kinematics/geometry.h"
@@ -37,6 +39,9 @@ struct AppConfig
     /// The detector's colour classes (vision/detector_params_io format), absolute or relative to the
     /// configuration file's folder (resolveDetectorParamsPath()); "vision.detectorParams".
     QString detectorParamsFile = defaultDetectorParamsFile();
+    DeviceMode devices = DeviceMode::Virtual; ///< "devices": the virtual rig or the hardware below
+    IoBoardConfig ioBoard;           ///< the IO board's serial port ("ioBoard" section)
+    CellSiteConfig cell;             ///< belt speed, wait pose, bins, calibration store ("cell" section)
 };
 
 struct ConfigLoadResult

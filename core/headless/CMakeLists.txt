@@ -2,7 +2,9 @@
 # (`deltapick --headless`, `deltapick-bench cell`): table + JSON summary against the rig's ground truth.
 deltapick_add_core_library(headless
   SOURCES
+    cell_assembly.h cell_assembly.cpp
     virtual_cell.h virtual_cell.cpp
+    hardware_cell.h hardware_cell.cpp
     headless_run.h headless_run.cpp
   LINKS deltapick::cell deltapick::production deltapick::rig_camera deltapick::rig deltapick::io deltapick::vision
-        deltapick::control Qt6::Core)
+        deltapick::control deltapick::config Qt6::Core)

@@ -3,7 +3,6 @@
 #include "core/rig/camera/cell_layout.h"
 #include "core/rig/camera/detector_params_for.h"
 
-#include <QDateTime>
 #include <QDir>
 #include <QJsonObject>
 #include <QStandardPaths>
@@ -12,18 +11,8 @@
 #include <cmath>
 
 namespace deltapick::headless {
-namespace {
 
-/// Steady-clock seconds → Unix seconds, with the offset between the two clocks taken once.
-double unixTime(double steady)
-{
-    static const double offset = double(QDateTime::currentMSecsSinceEpoch()) * 1e-3 - vision::steadyNow();
-    return steady + offset;
-}
-
-} // namespace
-
-VirtualCell::VirtualCell(VirtualCellOptions options, QObject *parent) : QObject(parent), m_options(std::move(options)) {}
+VirtualCell::VirtualCell(VirtualCellOptions options, QObject *parent) : CellAssembly(parent), m_options(std::move(options)) {}
 
 VirtualCell::~VirtualCell() { close(); }
 
@@ -104,20 +93,15 @@ bool VirtualCell::open(QString *error)
     m_detector = std::make_shared<vision::DetectorSettings>(rig::detectorParamsFor(rc.cell.classes));
     m_vision = std::make_unique<vision::VisionWorker>(*m_capture, m_detector, *m_calibration.mapping, m_options.keepImages);
 
-    cell::CellDevices devices{m_motion.get(), m_io.get(), m_capture.get(), m_vision.get(), m_clock};
+    cell::CellDevices devices{m_motion.get(), m_io.get(), m_capture.get(), m_vision.get(), m_clock, QString()};
     m_cell = std::make_unique<cell::CellController>(cellConfig(), devices, kinematics::DeltaKinematics(rc.geometry),
                                                     motion::JointLimits::from(mc.driveTrain));
-    if (!m_options.databasePath.isEmpty()) {
-        m_db = std::make_unique<production::ProductionDb>();
-        QString dbError;
-        if (!m_db->open(m_options.databasePath, &dbError))
-            return fail(QStringLiteral("production database: %1").arg(dbError));
-        QJsonObject settings{{QStringLiteral("beltSpeed"), m_options.beltSpeed}, {QStringLiteral("partRate"), m_options.partRate},
-                             {QStringLiteral("parts"), qint64(m_options.parts)}, {QStringLiteral("seed"), qint64(m_options.seed)},
-                             {QStringLiteral("rig"), QStringLiteral("virtual (simulated)")}};
-        m_runId = m_db->startRun(QStringLiteral("virtual cell"), settings);
-        recordToDatabase();
-    }
+    const QJsonObject settings{{QStringLiteral("beltSpeed"), m_options.beltSpeed}, {QStringLiteral("partRate"), m_options.partRate},
+                               {QStringLiteral("parts"), qint64(m_options.parts)}, {QStringLiteral("seed"), qint64(m_options.seed)},
+                               {QStringLiteral("rig"), QStringLiteral("virtual (simulated)")}};
+    QString dbError;
+    if (!openDatabase(m_options.databasePath, QStringLiteral("virtual cell"), settings, &dbError))
+        return fail(dbError);
     m_capture->start();
     m_vision->start();
     return true;
@@ -125,28 +109,22 @@ bool VirtualCell::open(QString *error)
 
 void VirtualCell::close()
 {
-    m_cell.reset();
-    if (m_vision)
-        m_vision->stop();
-    if (m_capture)
-        m_capture->stop();
-    m_vision.reset();
-    m_capture.reset();
+    closeDevices();
     m_camera = nullptr;
-    if (m_io) {
-        m_io->setValve(false);
-        m_io->setConveyorSetpoint(0.0);
-    }
-    if (m_motion)
-        m_motion->stop();
-    m_motion.reset();
-    m_io.reset();
     if (m_rig)
         m_rig->stop();
     m_rig.reset();
-    if (m_db && m_runId > 0)
-        m_db->finishRun(m_runId, QStringLiteral("closed"));
-    m_db.reset();
+    closeDatabase();
+}
+
+QString VirtualCell::devicesDescription() const
+{
+    return QStringLiteral("virtual rig (simulated)");
+}
+
+double VirtualCell::beltWidth() const
+{
+    return m_rig ? m_rig->config().cell.conveyor.geometry.width : 0.0;
 }
 
 cell::CellConfig VirtualCell::cellConfig() const
@@ -175,43 +153,6 @@ cell::CellConfig VirtualCell::cellConfig() const
     c.tracker.viewMinX = viewMin;
     c.tracker.viewMaxX = viewMax;
     return c;
-}
-
-void VirtualCell::recordToDatabase()
-{
-    auto *db = m_db.get();
-    const qint64 run = m_runId;
-    connect(m_cell.get(), &cell::CellController::partDecided, this, [db, run](const cell::PartEvent &e) {
-        production::PartRecord r;
-        r.runId = run;
-        r.trackId = e.trackId;
-        r.partClass = e.className;
-        r.seenAt = unixTime(e.firstSeen);
-        r.decidedAt = unixTime(e.decidedAt);
-        r.outcome = e.picked ? production::PartOutcome::Picked : production::PartOutcome::Missed;
-        r.reason = e.reason;
-        r.cycleTime = e.cycleTime;
-        r.latency = e.latency;
-        r.bin = e.bin;
-        db->recordPart(r);
-    });
-    connect(m_cell.get(), &cell::CellController::alarm, this, [db, run](const QString &source, const QString &severity, const QString &message) {
-        db->recordAlarm(run, unixTime(vision::steadyNow()), severity, source, message);
-    });
-    auto last = std::make_shared<QString>(QLatin1String(cell::cellStateName(cell::CellState::Stopped)));
-    connect(m_cell.get(), &cell::CellController::stateChanged, this, [db, run, last](cell::CellState s, const QString &reason) {
-        const QString to = QLatin1String(cell::cellStateName(s));
-        db->recordStateChange(run, unixTime(vision::steadyNow()), *last, to, reason);
-        *last = to;
-    });
-    // A failing database (full disk) is an alarm for the operator, not a reason to stop picking; it
-    // is raised from the event loop, not from inside the failed write.
-    db->setErrorHandler([this](const QString &message) {
-        QMetaObject::invokeMethod(this, [this, message] {
-            if (m_cell)
-                emit m_cell->alarm(QStringLiteral("database"), QStringLiteral("alarm"), QStringLiteral("production database: %1").arg(message));
-        }, Qt::QueuedConnection);
-    });
 }
 
 } // namespace deltapick::headless

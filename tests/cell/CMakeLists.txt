@@ -22,3 +22,10 @@ if(TARGET deltapick_headless AND DELTAPICK_IO_FIRMWARE_AVAILABLE)
   set_property(TEST test_cell_recovery APPEND PROPERTY ENVIRONMENT
     "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/io/lsan-simavr.supp")
 endif()
+if(TARGET deltapick_headless AND DELTAPICK_IO_FIRMWARE_AVAILABLE)
+  # The hardware assembly (devices: hardware) on the virtual rig's pseudo-terminals.
+  deltapick_add_test(NAME test_hardware_cell SOURCES test_hardware_cell.cpp LIBS deltapick::headless LABELS integration TIMEOUT 120)
+  add_dependencies(test_hardware_cell io_board_firmware)
+  set_property(TEST test_hardware_cell APPEND PROPERTY ENVIRONMENT
+    "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/io/lsan-simavr.supp")
+endif()

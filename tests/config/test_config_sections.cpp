@@ -3,6 +3,7 @@
 #include "core/config/app_config.h"
 
 #include <QDir>
+#include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QTest>
@@ -33,12 +34,18 @@ private slots:
         top.remove(QStringLiteral("controller"));
         top.remove(QStringLiteral("camera"));
         top.remove(QStringLiteral("vision"));
+        top.remove(QStringLiteral("devices"));
+        top.remove(QStringLiteral("ioBoard"));
+        top.remove(QStringLiteral("cell"));
         const ConfigLoadResult r = configFromJson(QJsonDocument(top).toJson());
         QVERIFY2(r.ok, qPrintable(r.errors.join(QLatin1Char('\n'))));
         QVERIFY(r.errors.isEmpty());
         QCOMPARE(r.config.gains.kp, deltapick::control::ControllerGains{}.kp);
         QCOMPARE(r.config.camera.width, 1280);
         QCOMPARE(r.config.detectorParamsFile, defaultDetectorParamsFile());
+        QCOMPARE(r.config.devices, DeviceMode::Virtual); // no hardware configured: the virtual rig
+        QCOMPARE(r.config.ioBoard.portName, QStringLiteral("/dev/ttyACM0"));
+        QCOMPARE(r.config.cell.bins.size(), 2);
     }
 
     void editedSections_roundTrip()
@@ -63,6 +70,47 @@ private slots:
         QCOMPARE(r.config.detectorParamsFile, QStringLiteral("colours/cell3.json"));
     }
 
+    void hardwareSections_roundTrip()
+    {
+        AppConfig c = defaultConfig();
+        c.devices = DeviceMode::Hardware;
+        c.ioBoard.portName = QStringLiteral("/dev/serial/by-id/usb-Arduino_Uno-if00");
+        c.ioBoard.baud = 57600;
+        c.ioBoard.statusPeriodMs = 50;
+        c.cell.beltSpeed = 0.1;
+        c.cell.fullScaleBeltSpeed = 0.4;
+        c.cell.vacuumSwitchFitted = false;
+        c.cell.waitPose = {-0.1, 0.01, -0.7, 0.2};
+        c.cell.bins = {{QStringLiteral("red"), {0.0, 0.3, -0.7, 0.0}}};
+        c.cell.calibrationDirectory = QStringLiteral("/var/lib/deltapick/calibration");
+        const ConfigLoadResult r = configFromJson(configToJson(c));
+        QVERIFY2(r.ok, qPrintable(r.errors.join(QLatin1Char('\n'))));
+        QVERIFY2(r.errors.isEmpty(), qPrintable(r.errors.join(QLatin1Char('\n'))));
+        QCOMPARE(r.config.devices, DeviceMode::Hardware);
+        QCOMPARE(r.config.ioBoard.portName, c.ioBoard.portName);
+        QCOMPARE(r.config.ioBoard.baud, 57600);
+        QCOMPARE(r.config.ioBoard.statusPeriodMs, 50);
+        QCOMPARE(r.config.cell.beltSpeed, 0.1);
+        QCOMPARE(r.config.cell.fullScaleBeltSpeed, 0.4);
+        QCOMPARE(r.config.cell.vacuumSwitchFitted, false);
+        QCOMPARE(r.config.cell.waitPose[3], 0.2);
+        QCOMPARE(r.config.cell.bins.size(), 1);
+        QCOMPARE(r.config.cell.bins[0].name, QStringLiteral("red"));
+        QCOMPARE(r.config.cell.bins[0].pose[1], 0.3);
+        QCOMPARE(r.config.cell.calibrationDirectory, c.cell.calibrationDirectory);
+    }
+
+    void unknownDeviceMode_isRefused()
+    {
+        QJsonObject top = defaultsTop();
+        top.insert(QStringLiteral("devices"), QStringLiteral("real"));
+        const ConfigLoadResult r = configFromJson(QJsonDocument(top).toJson());
+        QVERIFY(!r.ok);
+        QCOMPARE(r.config.devices, DeviceMode::Virtual); // a broken file never selects hardware
+        QVERIFY2(r.errors.value(0).startsWith(QStringLiteral("config.devices = \"real\": must be \"virtual\" or \"hardware\"")),
+                 qPrintable(r.errors.join(QLatin1Char('\n'))));
+    }
+
     void badField_isNamed_data()
     {
         QTest::addColumn<QByteArray>("json");
@@ -77,6 +125,17 @@ private slots:
                                          << QStringLiteral("camera.height = 0: width and height are both 0");
         QTest::newRow("index") << withField("camera", "deviceIndex", -1)
                                << QStringLiteral("camera.deviceIndex = -1: must be a whole number from 0 to 63");
+        QTest::newRow("belt above full scale") << withField("cell", "beltSpeed", 0.5)
+                                               << QStringLiteral("cell.beltSpeed = 0.5: must be > 0 and at most");
+        QTest::newRow("NaN-like wait pose") << withField("cell", "waitPose", QJsonArray{0.0, 0.0, QStringLiteral("low"), 0.0})
+                                            << QStringLiteral("cell.waitPose[2] = \"low\": must be a finite pose");
+        QTest::newRow("no bins") << withField("cell", "bins", QJsonArray{}) << QStringLiteral("cell.bins = []: must list at least one bin");
+        QTest::newRow("bin not an object") << withField("cell", "bins", QJsonArray{1.0})
+                                           << QStringLiteral("cell.bins[0] = 1: must be an object");
+        QTest::newRow("vacuum switch") << withField("cell", "vacuumSwitchFitted", QStringLiteral("yes"))
+                                       << QStringLiteral("cell.vacuumSwitchFitted = \"yes\": must be true or false");
+        QTest::newRow("io port") << withField("ioBoard", "portName", QString()) << QStringLiteral("ioBoard.portName = \"\": must name");
+        QTest::newRow("io baud") << withField("ioBoard", "baud", 12) << QStringLiteral("ioBoard.baud = 12: must be a whole number");
         QTest::newRow("params file") << withField("vision", "detectorParams", QStringLiteral(" "))
                                      << QStringLiteral("vision.detectorParams = \" \": must name");
     }
