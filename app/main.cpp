@@ -2,6 +2,7 @@
 /// the main window; see `deltapick --help`, docs/gui.md and docs/explorer.md.
 
 #include "core/config/app_config.h"
+#include "core/headless/hardware_run.h"
 #include "core/headless/headless_run.h"
 #include "ui/i18n/language.h"
 #include "ui/main_window/command_line.h"
@@ -56,7 +57,28 @@ int main(int argc, char **argv)
             std::fprintf(stderr, "deltapick: %s\n", qPrintable(error));
             return 2;
         }
+        // The configuration decides the devices: the virtual rig unless it says "devices": "hardware".
+        const auto loaded = deltapick::config::loadAtStartup(options.configPath, options.configGiven);
+        for (const QString &e : loaded.result.errors)
+            std::fprintf(stderr, "deltapick: %s: %s\n", qPrintable(options.configPath), qPrintable(e));
+        if (loaded.created)
+            std::fprintf(stderr, "deltapick: first run: wrote the default configuration to %s\n", qPrintable(options.configPath));
+        if (!loaded.result.ok) {
+            if (options.configGiven) { // asked for a file that cannot be used: never guess the devices
+                std::fprintf(stderr, "deltapick: configuration refused\n");
+                return 2;
+            }
+            std::fprintf(stderr, "deltapick: configuration ignored, running on the virtual rig\n");
+        }
         QTextStream out(stdout);
+        if (loaded.result.ok && loaded.result.config.devices == deltapick::config::DeviceMode::Hardware) {
+            deltapick::headless::HardwareRunOptions hw;
+            hw.cell.config = loaded.result.config;
+            hw.cell.configPath = options.configPath;
+            hw.cell.databasePath = headless.cell.databasePath;
+            hw.duration = headless.duration;
+            return deltapick::headless::runHardwareHeadless(hw, out);
+        }
         const auto report = deltapick::headless::runHeadless(headless, out);
         return report.error.isEmpty() && report.completed ? 0 : 1;
     }

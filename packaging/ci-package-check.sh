@@ -165,6 +165,12 @@ if [ "$isolated" -eq 1 ]; then
   echo "ran with $build_dir and $source_dir hidden: firmware and data came from the package"
 fi
 
+step "first run wrote a valid configuration"
+[ -s "$XDG_CONFIG_HOME/deltapick/deltapick.json" ] || fail "no $XDG_CONFIG_HOME/deltapick/deltapick.json after the first run"
+python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert d["version"] == 2 and d["devices"] == "virtual", d' \
+  "$XDG_CONFIG_HOME/deltapick/deltapick.json" || fail "the written configuration is not a version-2 virtual-rig file"
+echo "$XDG_CONFIG_HOME/deltapick/deltapick.json written (devices: virtual)"
+
 step "apt-get remove"
 "${as_root[@]}" apt-get remove -y -q deltapick >"$work/remove.log" 2>&1 || { cat "$work/remove.log"; fail "apt-get remove"; }
 installed=0

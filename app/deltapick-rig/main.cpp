@@ -1,8 +1,10 @@
 // deltapick-rig: the virtual cell as a standalone process. It prints the serial devices (and the
 // Modbus TCP port) its simulated Kinco drives answer on, so DeltaPick or any Modbus tool (mbpoll)
 // connects to it as to hardware, and runs until SIGINT or SIGTERM, then closes every pty cleanly.
-#include "core/rig/assembly/virtual_rig.h"
+#include "core/config/app_config.h"
+#include "core/headless/rehearsal_config.h"
 #include "core/rig/assembly/fault_options.h"
+#include "core/rig/assembly/virtual_rig.h"
 
 #include <QCommandLineParser>
 #include <QCoreApplication>
@@ -48,7 +50,11 @@ int main(int argc, char **argv)
     const QCommandLineOption noIo(QStringLiteral("no-io-board"), QStringLiteral("Do not run the IO-board firmware (conveyor and suction then have no controller)."));
     const QCommandLineOption ioPort(QStringLiteral("io-port"), QStringLiteral("Stable path for the IO board's serial port."), QStringLiteral("path"));
     const QCommandLineOption seed(QStringLiteral("seed"), QStringLiteral("Random seed for faults and parts."), QStringLiteral("n"), QStringLiteral("1"));
-    parser.addOptions({baud, perDrive, parity, latency, link, tcp, direct, noIo, ioPort, seed});
+    const QCommandLineOption writeConfig(QStringLiteral("write-config"),
+                                         QStringLiteral("Write a hardware configuration for this rig (its ptys, zero offsets, IO port) to FILE: "
+                                                        "`deltapick --config FILE` then drives the rig as real hardware."),
+                                         QStringLiteral("file"));
+    parser.addOptions({baud, perDrive, parity, latency, link, tcp, direct, noIo, ioPort, seed, writeConfig});
     rig::addFaultOptions(parser);
     parser.process(app);
 
@@ -96,6 +102,15 @@ int main(int argc, char **argv)
         std::printf("io board: %s  (DeltaPick IO protocol, 115200 8N1, real firmware in simavr)\n", virtualRig.ioBoardPortPath().c_str());
     if (config.tcpGateway)
         std::printf("tcp: 127.0.0.1:%u  (Modbus TCP, unit ids 1-4)\n", unsigned(virtualRig.tcpPort()));
+    if (parser.isSet(writeConfig)) {
+        const QString path = parser.value(writeConfig);
+        if (const QString e = config::saveConfigFile(path, headless::rehearsalConfig(virtualRig)); !e.isEmpty()) {
+            std::fprintf(stderr, "deltapick-rig: cannot write %s: %s\n", qPrintable(path), qPrintable(e));
+            virtualRig.stop();
+            return 1;
+        }
+        std::printf("config: %s  (devices: hardware, for `deltapick --config %s`)\n", qPrintable(path), qPrintable(path));
+    }
     std::printf("ready: the arms rest at the home pose with the brakes on; Ctrl+C stops the rig\n");
     std::fflush(stdout);
 

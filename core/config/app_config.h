@@ -75,6 +75,20 @@ struct ConfigLoadResult
 /// "<path>.v<version>.bak", e.g. deltapick.json.v1.bak.
 [[nodiscard]] QString backupPathFor(const QString &path, int version);
 
+/// What a program starts with (the window and the headless run alike). A missing file that was not
+/// named explicitly is a first run: the defaults are used and written there atomically, so there is a
+/// valid file to edit (`created`; when that write fails `createError` says why and the defaults are
+/// used anyway). A missing file named explicitly is refused (result.ok false). Otherwise
+/// loadConfigFile().
+struct StartupLoad
+{
+    ConfigLoadResult result;
+    bool missing = false;  ///< the file did not exist
+    bool created = false;  ///< a first run wrote the defaults to the path
+    QString createError;   ///< why writing them failed ("" when it did not fail)
+};
+[[nodiscard]] StartupLoad loadAtStartup(const QString &path, bool explicitPath);
+
 /// Where the configuration lives by default ($XDG_CONFIG_HOME/deltapick/deltapick.json).
 [[nodiscard]] QString defaultConfigPath();
 

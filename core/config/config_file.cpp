@@ -138,6 +138,26 @@ QString saveReferenceOffsets(const QString &path, const QVector<QVector<qint64>>
     return writeAtomically(path, QJsonDocument(top).toJson(QJsonDocument::Indented));
 }
 
+StartupLoad loadAtStartup(const QString &path, bool explicitPath)
+{
+    StartupLoad s;
+    if (QFileInfo::exists(path)) {
+        s.result = loadConfigFile(path);
+        return s;
+    }
+    s.missing = true;
+    s.result.config = defaultConfig();
+    if (explicitPath) {
+        s.result.errors << QStringLiteral("configuration file %1 does not exist").arg(path);
+        return s;
+    }
+    // A first run: the defaults, and a valid file with them to edit.
+    s.result.ok = true;
+    s.createError = saveConfigFile(path, s.result.config);
+    s.created = s.createError.isEmpty();
+    return s;
+}
+
 QString defaultConfigPath()
 {
     return QStandardPaths::writableLocation(QStandardPaths::AppConfigLocation) + QStringLiteral("/deltapick.json");

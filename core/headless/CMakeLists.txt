@@ -5,6 +5,8 @@ deltapick_add_core_library(headless
     cell_assembly.h cell_assembly.cpp
     virtual_cell.h virtual_cell.cpp
     hardware_cell.h hardware_cell.cpp
+    rehearsal_config.h rehearsal_config.cpp
+    hardware_run.h hardware_run.cpp
     headless_run.h headless_run.cpp
   LINKS deltapick::cell deltapick::production deltapick::rig_camera deltapick::rig deltapick::io deltapick::vision
         deltapick::control deltapick::config Qt6::Core)

@@ -5,8 +5,8 @@
 // board that is not there, or a configuration without drives, give a clear message and nothing moves.
 // moc (Qt 6.4) fails to parse GCC 12's <numbers>; it needs none of these headers.
 #ifndef Q_MOC_RUN
-#include "core/drives/kinco_units.h"
 #include "core/headless/hardware_cell.h"
+#include "core/headless/rehearsal_config.h"
 #include "core/rig/assembly/virtual_rig.h"
 #include "core/rig/camera/cell_layout.h"
 #endif
@@ -46,15 +46,7 @@ private:
     /// taken on the home fixture, the IO board's port, an empty calibration store.
     config::AppConfig hardwareConfig() const
     {
-        config::AppConfig c = config::defaultConfig();
-        c.devices = config::DeviceMode::Hardware;
-        c.geometry = m_rig->config().geometry;
-        c.buses = m_rig->driveBusConfigs(50);
-        const kinematics::IkResult home = kinematics::DeltaKinematics(c.geometry).inverseChecked(m_rig->initialPose());
-        for (auto &bus : c.buses)
-            for (auto &d : bus.drives) // the encoders read 0 on the fixture
-                d.zeroOffset = -drives::kinco::jointAngleToIncrements(double(d.direction) * home.joints[d.joint], d.gearRatio, d.encoderResolution);
-        c.ioBoard.portName = QString::fromStdString(m_rig->ioBoardPortPath());
+        config::AppConfig c = headless::rehearsalConfig(*m_rig);
         c.camera.devicePath = m_dir->path() + QStringLiteral("/no-camera.avi");
         c.cell.calibrationDirectory = m_dir->path() + QStringLiteral("/calibration");
         c.detectorParamsFile = m_dir->path() + QStringLiteral("/no-colours.json");

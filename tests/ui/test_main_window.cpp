@@ -147,14 +147,22 @@ private slots:
         QVERIFY(w.findChild<QLabel *>(QStringLiteral("configSourceLabel"))->text().contains(QStringLiteral("good.json")));
     }
 
-    void missingDefaultFile_isSilent_missingExplicitFile_isAnError()
+    void missingDefaultFile_isAFirstRun_missingExplicitFile_isAnError()
     {
-        const QString missing = m_dir.filePath(QStringLiteral("nothing-here.json"));
-        const StartupConfig silent = StartupConfig::load(missing, false);
+        // A first run: the defaults, silently, and a valid file written with them to edit.
+        const QString first = m_dir.filePath(QStringLiteral("first-run/deltapick.json"));
+        const StartupConfig silent = StartupConfig::load(first, false);
         QVERIFY(!silent.refused);
+        QVERIFY(silent.created);
         QVERIFY(silent.errors.isEmpty());
         QVERIFY(silent.summary().isEmpty());
+        QVERIFY(silent.sourceText().contains(QStringLiteral("first run")));
+        const config::ConfigLoadResult written = config::loadConfigFile(first);
+        QVERIFY2(written.ok && written.errors.isEmpty(), qPrintable(written.errors.join(QLatin1Char('\n'))));
+        QCOMPARE(written.config.devices, config::DeviceMode::Virtual);
+        QVERIFY(!StartupConfig::load(first, false).created); // the second run reads it
 
+        const QString missing = m_dir.filePath(QStringLiteral("nothing-here.json"));
         const StartupConfig loud = StartupConfig::load(missing, true);
         QVERIFY(loud.refused);
         QCOMPARE(loud.errors.size(), 1);

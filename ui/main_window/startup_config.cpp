@@ -6,16 +6,21 @@ namespace deltapick::ui {
 
 StartupConfig StartupConfig::load(const QString &path, bool explicitPath)
 {
-    if (!QFileInfo::exists(path)) {
-        StartupConfig s;
-        if (explicitPath) {
-            s.path = path;
-            s.refused = true;
-            s.errors << tr("configuration file %1 does not exist").arg(path);
-        }
-        return s;
+    const config::StartupLoad loaded = config::loadAtStartup(path, explicitPath);
+    if (!loaded.missing)
+        return fromResult(loaded.result, path);
+    StartupConfig s;
+    if (explicitPath) {
+        s.path = path;
+        s.refused = true;
+        s.errors << tr("configuration file %1 does not exist").arg(path);
+    } else if (loaded.created) {
+        s.path = path;
+        s.created = true;
+    } else {
+        s.errors << tr("could not write the default configuration to %1: %2").arg(path, loaded.createError);
     }
-    return fromResult(config::loadConfigFile(path), path);
+    return s;
 }
 
 StartupConfig StartupConfig::fromResult(const config::ConfigLoadResult &result, const QString &path)
@@ -46,6 +51,8 @@ QString StartupConfig::sourceText() const
         return tr("Configuration: built-in defaults");
     if (refused)
         return tr("Configuration: built-in defaults (%1 refused)").arg(QFileInfo(path).fileName());
+    if (created)
+        return tr("Configuration: %1 (first run: written with the defaults)").arg(QFileInfo(path).fileName());
     return tr("Configuration: %1").arg(QFileInfo(path).fileName());
 }
 

@@ -1,7 +1,8 @@
 #pragma once
 /// The configuration the application starts with, and what went wrong reading it.
 ///
-/// Rules: the default file missing → the documented defaults, silently. A file given explicitly
+/// Rules: the default file missing → a first run: the documented defaults, written to that file so
+/// there is a valid one to edit (config::loadAtStartup). A file given explicitly
 /// (--config) missing, or any file unreadable or invalid → the defaults, with the problems listed
 /// (each naming the field and the value) for the status bar and the startup dialog.
 
@@ -21,6 +22,7 @@ public:
     config::AppConfig config = config::defaultConfig(); ///< what the application uses
     QString path;            ///< the file read; empty when the defaults were used without a file
     bool refused = false;    ///< true: a file was asked for but not used (see errors)
+    bool created = false;    ///< true: a first run wrote the defaults to `path`
     QStringList errors;      ///< refused: why; otherwise warnings (e.g. unknown keys), may be empty
 
     /// Loads `path`. `explicitPath`: the user named the file, so a missing one is an error.
