@@ -319,6 +319,7 @@ void CellController::advanceStart()
         if (m_startStep <= 1) {
             requestReferenceAndEnable();
             m_lastTarget = m_config.homePose;
+            m_startFromHold = !m_config.referenceAtHome;
             m_startStep = 2;
         }
         return waiting(QStringLiteral("referencing and enabling the drives"));
@@ -333,9 +334,11 @@ void CellController::advanceStart()
     if (m_dev.capture->state() != vision::CaptureWorker::State::Running)
         return waiting(QStringLiteral("waiting for the camera (%1)").arg(m_dev.capture->stateMessage()));
     if (!m_atWait && m_motion == Motion::None && m_motionState == MotionState::Enabled) {
-        // From the set-point the drives hold now: on hardware referenced by its zero offsets the robot
-        // starts wherever it was left, not at the home pose.
-        m_lastTarget = holdPose();
+        // Referenced by its zero offsets (hardware), the robot starts wherever it was left: from the
+        // set-point the drives hold now, once, right after they were enabled.
+        if (m_startFromHold)
+            m_lastTarget = holdPose();
+        m_startFromHold = false;
         if ((m_lastTarget.position() - m_config.waitPose.position()).norm() > 0.002 || std::abs(m_lastTarget.phi - m_config.waitPose.phi) > 0.01)
             moveTo(m_config.waitPose);
         m_atWait = true;

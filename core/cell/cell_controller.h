@@ -80,6 +80,8 @@ public:
 
     [[nodiscard]] CellState state() const { return m_state; }
     [[nodiscard]] QString stateReason() const { return m_reason; }
+    /// Why production cannot start for lack of a device (CellDevices::missingReason); empty otherwise.
+    [[nodiscard]] QString missingReason() const { return m_dev.missingReason; }
     [[nodiscard]] const CellConfig &config() const { return m_config; }
     [[nodiscard]] const CellCounters &counters() const { return m_counters; }
     [[nodiscard]] const vision::Tracker &tracker() const { return m_tracker; }
@@ -198,6 +200,7 @@ private:
 
     control::MotionState m_motionState = control::MotionState::Disconnected;
     bool m_referenced = false;
+    bool m_startFromHold = false; ///< the next wait move starts at the drives' hold pose (not homePose)
     Motion m_motion = Motion::None;
     kinematics::Pose m_lastTarget;     ///< where the last commanded motion ends
     bool m_atWait = false;

@@ -45,6 +45,11 @@ if(DELTAPICK_IO_FIRMWARE_AVAILABLE)
   # libsimavr 1.6 leaks its IRQ pool on avr_terminate() (see tests/io).
   set_property(TEST test_cell_page_smoke APPEND PROPERTY ENVIRONMENT
     "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/io/lsan-simavr.supp")
+  deltapick_add_test(NAME test_cell_page_hardware SOURCES test_cell_page_hardware.cpp gui_test_util.h
+                     LIBS deltapick::ui LABELS gui TIMEOUT 60)
+  add_dependencies(test_cell_page_hardware io_board_firmware)
+  set_property(TEST test_cell_page_hardware APPEND PROPERTY ENVIRONMENT
+    "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/io/lsan-simavr.supp")
   # `deltapick --screenshot` of the Cell page on the running virtual cell (docs/images/cell.png is
   # made this way). Its calibration store goes under the build tree, not the user's data directory.
   add_test(NAME app_screenshot_cell

@@ -36,17 +36,25 @@ CellPage::CellPage(Options options, QWidget *parent) : QWidget(parent), m_option
     setObjectName(QStringLiteral("cellPage"));
     m_options.cell.keepImages = true;
 
-    m_banner = new QLabel(tr("<b>Virtual rig (simulated)</b> — no hardware is configured, so the cell runs on the "
-                             "in-process virtual rig: drives, IO board, conveyor, parts and camera are simulated in "
-                             "real time. The robot moves only after Start."),
-                          this);
+    if (m_options.hardware)
+        m_banner = new QLabel(tr("<b>Hardware</b> — the cell runs on the drives, IO board and camera of the configuration "
+                                 "(%1). The robot moves only after Start or a jog in manual operation. The e-stop "
+                                 "button here is not a safety function: the hardware e-stop chain is.")
+                                  .arg(m_options.hardware->configPath.toHtmlEscaped()),
+                              this);
+    else
+        m_banner = new QLabel(tr("<b>Virtual rig (simulated)</b> — no hardware is configured, so the cell runs on the "
+                                 "in-process virtual rig: drives, IO board, conveyor, parts and camera are simulated in "
+                                 "real time. The robot moves only after Start."),
+                              this);
     m_banner->setObjectName(QStringLiteral("rigBanner"));
     m_banner->setWordWrap(true);
     m_banner->setStyleSheet(QStringLiteral("QLabel { background: #e3f2fd; color: #0d47a1; border: 1px solid #90caf9;"
                                            " border-radius: 4px; padding: 6px; }"));
 
     m_camera = new CameraView(this);
-    m_camera->setMessage(tr("The virtual rig (simulated) connects when this page is first shown."));
+    m_camera->setMessage(m_options.hardware ? tr("The hardware connects when this page is first shown.")
+                                            : tr("The virtual rig (simulated) connects when this page is first shown."));
     m_panel = new CellStatusPanel(this);
     auto *scroll = new QScrollArea(this);
     scroll->setWidget(m_panel);
@@ -111,6 +119,12 @@ void CellPage::beginOpen()
         return;
     m_openTried = true;
     m_awaitingPreparation = true;
+    if (m_options.hardware) { // nothing slow to prepare: the serial ports open in their threads
+        m_camera->setMessage(tr("Connecting to the hardware…"));
+        emit cellUnavailable(tr("connecting to the hardware"));
+        QMetaObject::invokeMethod(this, [this] { finishOpen(QString()); }, Qt::QueuedConnection);
+        return;
+    }
     m_camera->setMessage(tr("Connecting to the virtual rig (simulated)…"));
     emit cellUnavailable(tr("connecting to the virtual rig (simulated)"));
     m_preparation = std::thread([this, options = m_options.cell] {
@@ -153,21 +167,41 @@ bool CellPage::openCell()
         return true;
     QElapsedTimer t;
     t.start();
-    auto vc = std::make_unique<headless::VirtualCell>(m_options.cell);
+    std::unique_ptr<headless::CellAssembly> vc;
+    if (m_options.hardware) {
+        headless::HardwareCellOptions hw = *m_options.hardware;
+        hw.keepImages = true;
+        vc = std::make_unique<headless::HardwareCell>(hw);
+    } else {
+        vc = std::make_unique<headless::VirtualCell>(m_options.cell);
+    }
     QString error;
     if (!vc->open(&error)) {
         m_openError = error;
-        qCWarning(lcCellPage).noquote() << "the virtual cell could not be opened:" << error;
-        m_camera->setMessage(tr("The virtual rig could not be started: %1").arg(error), Severity::Error);
-        emit cellUnavailable(tr("the virtual rig could not be started: %1").arg(error));
+        qCWarning(lcCellPage).noquote() << "the cell could not be opened:" << error;
+        if (m_options.hardware) {
+            m_camera->setMessage(tr("The hardware cell could not be opened: %1").arg(error), Severity::Error);
+            emit cellUnavailable(tr("the hardware cell could not be opened: %1").arg(error));
+        } else {
+            m_camera->setMessage(tr("The virtual rig could not be started: %1").arg(error), Severity::Error);
+            emit cellUnavailable(tr("the virtual rig could not be started: %1").arg(error));
+        }
         return false;
     }
     m_openError.clear();
     m_vc = std::move(vc);
-    qCInfo(lcCellPage, "virtual cell open in %lld ms (calibration %s)", static_cast<long long>(t.elapsed()),
-           m_vc->commissioned() ? "commissioned now" : "loaded from the store");
-    m_camera->setClasses(rig::detectorParamsFor(m_vc->rig()->config().cell.classes).classes);
-    m_camera->setMessage(tr("Virtual rig (simulated) connected: waiting for the first camera frame…"));
+    qCInfo(lcCellPage, "cell open on %s in %lld ms (calibration %s)", qPrintable(m_vc->devicesDescription()),
+           static_cast<long long>(t.elapsed()),
+           m_vc->calibration().ok ? (m_vc->commissioned() ? "commissioned now" : "loaded from the store") : "not ready");
+    m_camera->setClasses(m_vc->colourClasses());
+    if (m_vc->isSimulated())
+        m_camera->setMessage(tr("Virtual rig (simulated) connected: waiting for the first camera frame…"));
+    else if (!m_vc->vision())
+        m_camera->setMessage(tr("%1. Production is not possible yet (manual operation is): %2")
+                                 .arg(m_vc->devicesDescription(), m_vc->cell()->missingReason()),
+                             Severity::Warning);
+    else
+        m_camera->setMessage(tr("%1: waiting for the first camera frame…").arg(m_vc->devicesDescription()));
     m_counters.clear();
     m_robot = {};
     m_telemetryNext = 0;
@@ -181,10 +215,10 @@ bool CellPage::openCell()
         const kinematics::DeltaKinematics kin(m_vc->motionConfig().geometry);
         m_scene->setRobot(kin, kinematics::WorkspaceEnvelope::compute(kin));
         // The belt from where the camera first sees parts to where the tracker gives them up.
-        const double width = m_vc->rig()->config().cell.conveyor.geometry.width;
+        const double width = m_vc->beltWidth();
         m_scene->setBelt(c->config().robotFromBelt, width, c->config().tracker.viewMinX - 0.05, c->config().tracker.exitX + 0.05);
         m_scene->setPickWindow(c->config().window);
-        m_scene->setClasses(rig::detectorParamsFor(m_vc->rig()->config().cell.classes).classes);
+        m_scene->setClasses(m_vc->colourClasses());
     }
     m_readoutTimer.start();
     refreshReadouts();
@@ -205,7 +239,8 @@ void CellPage::wire()
     connect(c, &cell::CellController::alarm, this, &CellPage::showAlarm);
     // Queued from the vision thread; the cell's own connection was made first, so its tracker has
     // seen a result before the page draws it.
-    connect(m_vc->vision(), &vision::VisionWorker::resultReady, this, &CellPage::onResult, Qt::QueuedConnection);
+    if (m_vc->vision())
+        connect(m_vc->vision(), &vision::VisionWorker::resultReady, this, &CellPage::onResult, Qt::QueuedConnection);
     if (control::MotionController *mc = m_vc->motion()->controller()) {
         connect(mc, &control::MotionController::stateChanged, this, [this](control::MotionState s, const QString &reason) {
             m_motionState = s;
@@ -231,10 +266,11 @@ void CellPage::closeCell()
     // Everything the page connected dies with the devices: no signal reaches it half-closed.
     if (m_vc->cell())
         disconnect(m_vc->cell(), nullptr, this, nullptr);
+    const bool simulated = m_vc->isSimulated();
     m_vc->close();
     m_vc.reset();
-    qCInfo(lcCellPage, "virtual cell closed in %lld ms", static_cast<long long>(t.elapsed()));
-    m_camera->setMessage(tr("The virtual rig is closed."));
+    qCInfo(lcCellPage, "cell closed in %lld ms", static_cast<long long>(t.elapsed()));
+    m_camera->setMessage(simulated ? tr("The virtual rig is closed.") : tr("The hardware cell is closed: drives disabled, conveyor and valve off."));
     emit cellUnavailable(tr("the cell is closed"));
 }
 

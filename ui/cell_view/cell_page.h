@@ -1,8 +1,9 @@
 #pragma once
-/// The "Cell" page of the main window: the live cell at a glance. With no hardware configured (today:
-/// always) it owns a VirtualCell, the whole cell on the in-process virtual rig (simulated drives, IO
-/// board, conveyor and camera), opened the first time the page is shown; the robot moves only when the
-/// operator presses Start. The page shows the newest camera frame with the detected parts, their class
+/// The "Cell" page of the main window: the live cell at a glance. It owns the cell (CellAssembly): with
+/// no hardware configured a VirtualCell, the whole cell on the in-process virtual rig (simulated drives,
+/// IO board, conveyor and camera); with "devices": "hardware" a HardwareCell on the configured drives,
+/// IO board and camera. It is opened the first time the page is shown; the robot moves only when the
+/// operator presses Start (or jogs in manual operation). The page shows the newest camera frame with the detected parts, their class
 /// and track ID; one status line per device; the measured pose, joints and speeds; the conveyor
 /// speeds; the production counters; the last alarm.
 ///
@@ -13,13 +14,14 @@
 /// 10 Hz. Opening: the slow first-run commissioning of the calibration runs in a worker thread
 /// (calibration_preparation.h); VirtualCell::open() itself (rig, firmware, device threads, ~0.7 s)
 /// must run here, where the CellController is to live, and does so after the page has been painted
-/// with "connecting" on screen.
+/// with "connecting" on screen. HardwareCell::open() only starts the device threads (fast).
 
 #include "ui/cell_view/production_counters.h"
 #include "ui/cell_view/robot_readout.h"
 
 #include "core/cell/cell_types.h"
 #include "core/control/motion_types.h"
+#include "core/headless/hardware_cell.h"
 #include "core/headless/virtual_cell.h"
 
 #include <QElapsedTimer>
@@ -49,6 +51,8 @@ public:
     {
         /// The virtual cell to run (keepImages is always on: the page shows the frames).
         headless::VirtualCellOptions cell;
+        /// Set: run on this hardware instead of the virtual rig ("devices": "hardware").
+        std::optional<headless::HardwareCellOptions> hardware;
         /// Open the cell the first time the page is shown (else only through openCell()).
         bool openWhenShown = true;
     };
@@ -73,7 +77,8 @@ public:
     /// Why the cell could not be opened; empty when it is open or was never tried.
     [[nodiscard]] QString openError() const { return m_openError; }
 
-    [[nodiscard]] headless::VirtualCell *virtualCell() const { return m_vc.get(); }
+    /// The open cell (virtual or hardware); null when closed.
+    [[nodiscard]] headless::CellAssembly *assembly() const { return m_vc.get(); }
     [[nodiscard]] cell::CellController *cellController() const;
     [[nodiscard]] std::optional<cell::CellState> cellState() const;
     [[nodiscard]] CameraView *cameraView() const { return m_camera; }
@@ -101,7 +106,7 @@ signals:
     /// There is no cell to command: connecting, closed, or opening failed (`why`).
     void cellUnavailable(const QString &why);
     /// The virtual cell is open and wired (the other panels attach to it now) …
-    void cellOpened(deltapick::headless::VirtualCell *cell);
+    void cellOpened(deltapick::headless::CellAssembly *cell);
     /// … and is about to close (detach now; the pointer dies after this returns).
     void cellClosing();
     /// The newest measured tool pose and joints, at the readout rate (~10 Hz), for the jog and teach
@@ -122,7 +127,7 @@ private:
     void showAlarm(const QString &source, const QString &severity, const QString &message);
 
     Options m_options;
-    std::unique_ptr<headless::VirtualCell> m_vc;
+    std::unique_ptr<headless::CellAssembly> m_vc;
     QString m_openError;
     bool m_openTried = false;
     std::thread m_preparation; ///< commissions the calibration ahead of open()

@@ -80,6 +80,13 @@ MainWindow::MainWindow(const StartupConfig &startup, Options options, QWidget *p
     CellPage::Options cellOptions;
     cellOptions.cell = m_options.cell;
     cellOptions.openWhenShown = m_options.openCell;
+    if (!m_startup.refused && m_startup.config.devices == config::DeviceMode::Hardware) {
+        headless::HardwareCellOptions hw;
+        hw.config = m_startup.config;
+        hw.configPath = m_startup.path;
+        hw.databasePath = m_options.cell.databasePath;
+        cellOptions.hardware = hw;
+    }
     m_cellPage = new CellPage(cellOptions, this);
 
     m_operator = new OperatorPages(m_cellPage, this);

@@ -21,7 +21,7 @@ QDialog *MainWindow::openSettings(bool exec)
 {
     const QString path = m_startup.path.isEmpty() ? config::defaultConfigPath() : m_startup.path;
     std::shared_ptr<vision::DetectorSettings> detector;
-    if (auto *vc = m_cellPage->virtualCell())
+    if (auto *vc = m_cellPage->assembly())
         detector = vc->detectorSettings();
     auto *dialog = new SettingsDialog(m_startup.config, path, detector, this);
     dialog->setObjectName(QStringLiteral("settingsDialog"));
@@ -29,10 +29,16 @@ QDialog *MainWindow::openSettings(bool exec)
     connect(dialog, &SettingsDialog::configSaved, this, [this, path](const config::AppConfig &saved) {
         m_startup.config = saved;
         m_startup.path = path;
-        statusBar()->showMessage(tr("Settings saved to %1. The virtual cell runs on its own simulated hardware and does "
-                                    "not use them; colour changes made here apply to the open cell's camera at once.")
-                                     .arg(path),
-                                 10000);
+        if (saved.devices == config::DeviceMode::Hardware || m_startup.config.devices == config::DeviceMode::Hardware)
+            statusBar()->showMessage(tr("Settings saved to %1. Devices, drives, geometry and gains take effect when "
+                                        "DeltaPick is restarted; colour changes apply to the open cell's camera at once.")
+                                         .arg(path),
+                                     10000);
+        else
+            statusBar()->showMessage(tr("Settings saved to %1. The virtual cell runs on its own simulated hardware and does "
+                                        "not use them; colour changes made here apply to the open cell's camera at once.")
+                                         .arg(path),
+                                     10000);
     });
     if (exec)
         dialog->exec();
@@ -43,6 +49,22 @@ QDialog *MainWindow::openSettings(bool exec)
 
 QDialog *MainWindow::openCalibration(bool exec)
 {
+    if (m_cellPage->assembly() && !m_cellPage->assembly()->isSimulated()) {
+        // The wizard commissions the virtual rig's rendered camera; it cannot yet take views from a
+        // real one. Say so rather than calibrate the wrong camera.
+        auto *box = new QMessageBox(QMessageBox::Information, tr("Calibration"),
+                                    tr("The calibration wizard works on the virtual rig's camera only. This cell runs on "
+                                       "hardware; its calibration store is %1 (steps and acceptance limits: docs/vision.md).")
+                                        .arg(headless::hardwareCalibrationDirectory(m_startup.config)),
+                                    QMessageBox::Ok, this);
+        box->setObjectName(QStringLiteral("calibrationUnavailable"));
+        box->setAttribute(Qt::WA_DeleteOnClose);
+        if (exec)
+            box->exec();
+        else
+            box->show();
+        return box;
+    }
     headless::VirtualCellOptions options = m_options.cell;
     rig::RigCameraSettings camera = rig::defaultRigCamera();
     camera.seed = options.seed;

@@ -52,11 +52,11 @@ OperatorPages::OperatorPages(CellPage *cellPage, QWidget *pageParent) : QObject(
     connect(cellPage, &CellPage::robotMeasured, m_jog, &JogPanel::setMeasured);
     connect(cellPage, &CellPage::robotMeasured, m_teach,
             [this](const kinematics::Pose &pose, const kinematics::JointVector &) { m_teach->setMeasured(pose); });
-    if (cellPage->virtualCell())
-        attach(cellPage->virtualCell());
+    if (cellPage->assembly())
+        attach(cellPage->assembly());
 }
 
-void OperatorPages::attach(headless::VirtualCell *cell)
+void OperatorPages::attach(headless::CellAssembly *cell)
 {
     if (!cell || !cell->cell())
         return;

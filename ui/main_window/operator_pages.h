@@ -11,7 +11,7 @@
 class QWidget;
 
 namespace deltapick::headless {
-class VirtualCell;
+class CellAssembly;
 }
 
 namespace deltapick::ui {
@@ -41,7 +41,7 @@ signals:
     void unacknowledgedAlarmsChanged(int count);
 
 private:
-    void attach(headless::VirtualCell *cell);
+    void attach(headless::CellAssembly *cell);
     void detach(const QString &why);
 
     CellPage *m_cellPage = nullptr;
