@@ -298,6 +298,7 @@ void MotionController::processReads()
     }
     const double period = m_lastSampleTime >= 0.0 ? m_sampleTime - m_lastSampleTime : 0.0;
     m_lastSampleTime = m_sampleTime;
+    m_lastPeriod = period;
     // A cycle that carried a device-control sequence is long by design; the statistics describe the
     // cyclic traffic only.
     if (period > 0.0 && !m_sequenceInCycle)
@@ -517,7 +518,7 @@ void MotionController::finishCycle()
         TelemetrySample s;
         s.cycle = m_cycle;
         s.time = m_sampleTime;
-        s.period = m_stats.compute().cycles > 0 ? m_sampleTime - m_lastCycleStart : 0.0;
+        s.period = m_lastPeriod; // sample to sample, what the statistics describe (0 on the first cycle)
         s.state = std::int32_t(m_state);
         const Pose dp = m_kin.forward(m_qd, m_pose).pose;
         for (int j = 0; j < 4; ++j) {

@@ -158,6 +158,7 @@ private:
     int m_outstanding = 0;
     quint64 m_token = 0;
     std::uint64_t m_cycle = 0;
+    double m_lastPeriod = 0.0; ///< this cycle's sample-to-sample period [s] (telemetry)
     bool m_referenced = false;
     std::int64_t m_startNs = 0; ///< steady clock at construction [ns]
     QTimer m_cycleTimer;

@@ -35,3 +35,18 @@ set_tests_properties(bench_cycle_smoke PROPERTIES LABELS "bench" TIMEOUT 60
 # deltapick-bench cell: the whole virtual cell in production (real time, needs the IO-board firmware).
 target_sources(deltapick-bench PRIVATE bench_cell.cpp)
 target_link_libraries(deltapick-bench PRIVATE deltapick::headless)
+
+# deltapick-bench-gui: the control loop's cycle jitter with the operator window hidden and drawing the
+# camera (needs the GUI and the IO-board firmware).
+include(${PROJECT_SOURCE_DIR}/packaging/firmware/io-board-toolchain.cmake)
+if(DELTAPICK_BUILD_GUI AND TARGET deltapick_ui AND DELTAPICK_IO_FIRMWARE_AVAILABLE)
+  qt_add_executable(deltapick-bench-gui bench_gui_jitter.cpp)
+  target_link_libraries(deltapick-bench-gui PRIVATE deltapick::ui Qt6::Test deltapick::defaults)
+  target_include_directories(deltapick-bench-gui PRIVATE ${PROJECT_SOURCE_DIR})
+  add_dependencies(deltapick-bench-gui io_board_firmware)
+  install(TARGETS deltapick-bench-gui RUNTIME DESTINATION bin)
+  add_test(NAME bench_gui_jitter_smoke COMMAND deltapick-bench-gui --quick)
+  set_tests_properties(bench_gui_jitter_smoke PROPERTIES LABELS "bench" TIMEOUT 120
+    ENVIRONMENT "QT_QPA_PLATFORM=offscreen;LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/io/lsan-simavr.supp"
+    PASS_REGULAR_EXPRESSION "\"benchmark\":\"gui-jitter\",\"camera_fps\"")
+endif()

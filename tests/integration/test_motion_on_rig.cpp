@@ -5,6 +5,9 @@
 #include "core/drives/kinco_registers.h"
 
 #include <QStandardPaths>
+
+#include <algorithm>
+#include <vector>
 #include <QThread>
 
 using namespace deltapick;
@@ -41,6 +44,19 @@ private slots:
         const auto stats = f.controller->statistics();
         qInfo("cycle period: median %.1f ms, p99 %.1f ms", stats.medianPeriod * 1e3, stats.p99Period * 1e3);
         QVERIFY(stats.cycles > 10);
+        // The telemetry's period is the cycle period the statistics describe (it was the time from the
+        // cycle's start to its reading, ~40 % of it: the plots and the GUI jitter benchmark showed that).
+        std::vector<control::TelemetrySample> samples;
+        f.thread->telemetry()->readSince(0, samples);
+        std::vector<double> periods;
+        for (const auto &s : samples)
+            if (s.period > 0.0)
+                periods.push_back(s.period);
+        QVERIFY(periods.size() > 10);
+        std::sort(periods.begin(), periods.end());
+        const double median = periods[periods.size() / 2];
+        QVERIFY2(std::abs(median - stats.medianPeriod) < 0.2 * stats.medianPeriod,
+                 qPrintable(QStringLiteral("telemetry period median %1 ms, statistics %2 ms").arg(median * 1e3).arg(stats.medianPeriod * 1e3)));
     }
 
     void anchoredStart_followsTheWallClockNotTheQueue()
