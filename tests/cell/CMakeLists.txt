@@ -11,7 +11,7 @@ if(TARGET deltapick_headless AND DELTAPICK_IO_FIRMWARE_AVAILABLE)
 endif()
 if(TARGET deltapick_headless AND DELTAPICK_IO_FIRMWARE_AVAILABLE)
   # Manual operation (jog, checked moves, valve and conveyor by hand) on the virtual cell.
-  deltapick_add_test(NAME test_cell_manual SOURCES test_cell_manual.cpp LIBS deltapick::headless LABELS integration TIMEOUT 120)
+  deltapick_add_test(NAME test_cell_manual SOURCES test_cell_manual.cpp cell_test_util.h LIBS deltapick::headless LABELS integration TIMEOUT 120)
   add_dependencies(test_cell_manual io_board_firmware)
   set_property(TEST test_cell_manual APPEND PROPERTY ENVIRONMENT
     "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/io/lsan-simavr.supp")
@@ -24,7 +24,7 @@ if(TARGET deltapick_headless AND DELTAPICK_IO_FIRMWARE_AVAILABLE)
 endif()
 if(TARGET deltapick_headless AND DELTAPICK_IO_FIRMWARE_AVAILABLE)
   # The hardware assembly (devices: hardware) on the virtual rig's pseudo-terminals.
-  deltapick_add_test(NAME test_hardware_cell SOURCES test_hardware_cell.cpp LIBS deltapick::headless LABELS integration TIMEOUT 120)
+  deltapick_add_test(NAME test_hardware_cell SOURCES test_hardware_cell.cpp cell_test_util.h LIBS deltapick::headless LABELS integration TIMEOUT 120)
   add_dependencies(test_hardware_cell io_board_firmware)
   set_property(TEST test_hardware_cell APPEND PROPERTY ENVIRONMENT
     "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/io/lsan-simavr.supp")

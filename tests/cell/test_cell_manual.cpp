@@ -2,6 +2,7 @@
 // conveyor; jog moves the real (simulated) robot and stops when it is released or no longer
 // refreshed; a checked move reaches its pose and an unreachable one never moves; nothing manual is
 // accepted while the cell produces; start() leaves Manual for production.
+#include "cell_test_util.h"
 #include "core/headless/virtual_cell.h"
 
 #include <QSignalSpy>
@@ -11,17 +12,9 @@
 
 using namespace deltapick;
 using cell::CellState;
+using celltest::waitForState;
 
 namespace {
-
-bool waitForState(cell::CellController *c, CellState s, int ms)
-{
-    QElapsedTimer t;
-    t.start();
-    while (c->state() != s && t.elapsed() < ms)
-        QTest::qWait(20);
-    return c->state() == s;
-}
 
 kinematics::Pose truePose(headless::VirtualCell &vc) { return vc.rig()->groundTruth().mechanism.pose; }
 

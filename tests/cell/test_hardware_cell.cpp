@@ -5,6 +5,7 @@
 // board that is not there, or a configuration without drives, give a clear message and nothing moves.
 // moc (Qt 6.4) fails to parse GCC 12's <numbers>; it needs none of these headers.
 #ifndef Q_MOC_RUN
+#include "cell_test_util.h"
 #include "core/headless/hardware_cell.h"
 #include "core/headless/rehearsal_config.h"
 #include "core/rig/assembly/virtual_rig.h"
@@ -18,19 +19,7 @@
 
 using namespace deltapick;
 using cell::CellState;
-
-namespace {
-
-bool waitForState(cell::CellController *c, CellState s, int ms)
-{
-    QElapsedTimer t;
-    t.start();
-    while (c->state() != s && t.elapsed() < ms)
-        QTest::qWait(20);
-    return c->state() == s;
-}
-
-} // namespace
+using celltest::waitForState;
 
 class TestHardwareCell : public QObject
 {

@@ -9,6 +9,8 @@
 #include "ui/cell_view/cell_page.h"
 #include "ui/cell_view/cell_status_panel.h"
 #include "ui/main_window/main_window.h"
+#include "ui/settings/hsv_tuning_widget.h"
+#include "ui/settings/settings_dialog.h"
 #include "gui_test_util.h"
 
 #include "core/cell/cell_controller.h"
@@ -94,6 +96,20 @@ private slots:
         QVERIFY(page->robotReadout().valid);
         QVERIFY(page->robotReadout().pose[2] < 0.0); // working poses are below the base plane
         QVERIFY(!page->statusPanel()->poseText().contains(QStringLiteral("—")));
+
+        // Settings: the colour tuning previews the running cell's camera (it showed nothing: no frame
+        // was ever handed to it).
+        {
+            QDialog *d = w->openSettings(false);
+            auto *settings = qobject_cast<SettingsDialog *>(d);
+            QVERIFY(settings);
+            QVERIFY2(!settings->hsvTuning()->preview().isNull(), "no frame for the colour tuning at once");
+            const QImage first = settings->hsvTuning()->preview();
+            QTRY_VERIFY_WITH_TIMEOUT(settings->hsvTuning()->preview() != first, 3000); // and it follows the camera
+            d->close();
+            w->activateWindow(); // as the window manager does when the dialog goes: Esc is the window's again
+            QVERIFY(QTest::qWaitForWindowActive(w));
+        }
 
         // Esc: e-stop at once, from wherever the focus is.
         QTest::keyClick(w, Qt::Key_Escape);

@@ -42,6 +42,8 @@ public:
     /// Sequence number of the frame on screen (0: none).
     [[nodiscard]] std::uint64_t sequence() const { return m_result ? m_result->sequence : 0; }
     [[nodiscard]] bool hasImage() const { return !m_image.isNull(); }
+    /// The frame on screen, without the overlay (null without one).
+    [[nodiscard]] const QImage &image() const { return m_image; }
     [[nodiscard]] QString message() const { return m_message; }
     /// The label texts of the parts on screen, in detection order ("red #3", "blue").
     [[nodiscard]] QStringList partLabels() const;

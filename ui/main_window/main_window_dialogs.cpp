@@ -3,6 +3,7 @@
 
 #include "ui/calibration/calibration_wizard.h"
 #include "ui/cell_view/calibration_preparation.h"
+#include "ui/cell_view/camera_view.h"
 #include "ui/cell_view/cell_page.h"
 #include "ui/i18n/language.h"
 #include "ui/settings/settings_dialog.h"
@@ -11,6 +12,7 @@
 #include "core/rig/camera/cell_layout.h"
 
 #include <QActionGroup>
+#include <QElapsedTimer>
 #include <QMenu>
 #include <QMessageBox>
 #include <QStatusBar>
@@ -26,6 +28,22 @@ QDialog *MainWindow::openSettings(bool exec)
     auto *dialog = new SettingsDialog(m_startup.config, path, detector, this);
     dialog->setObjectName(QStringLiteral("settingsDialog"));
     dialog->setAttribute(Qt::WA_DeleteOnClose);
+    // Live colour tuning on the open cell's camera: the frame on screen at once, then the vision
+    // thread's frames, at most 5 a second (the preview runs the detector on each).
+    if (const QImage shown = m_cellPage->cameraView()->image(); !shown.isNull())
+        dialog->setFrame(shown);
+    if (auto *vc = m_cellPage->assembly(); vc && vc->vision()) {
+        auto last = std::make_shared<QElapsedTimer>();
+        connect(vc->vision(), &vision::VisionWorker::resultReady, dialog,
+                [dialog, last](const std::shared_ptr<const vision::VisionResult> &result) {
+                    if (!result || result->image.empty() || result->image.type() != CV_8UC3 || (last->isValid() && last->elapsed() < 200))
+                        return;
+                    last->start();
+                    const cv::Mat &m = result->image;
+                    dialog->setFrame(QImage(m.data, m.cols, m.rows, int(m.step), QImage::Format_BGR888).copy());
+                },
+                Qt::QueuedConnection);
+    }
     connect(dialog, &SettingsDialog::configSaved, this, [this, path](const config::AppConfig &saved) {
         m_startup.config = saved;
         m_startup.path = path;
