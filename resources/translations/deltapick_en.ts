@@ -977,6 +977,14 @@
         <source>Configuration: %1</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>could not write the default configuration to %1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Configuration: %1 (first run: written with the defaults)</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>TrackLabels</name>
@@ -1317,6 +1325,42 @@
     </message>
     <message>
         <source>Last %1 (%2): %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Hardware&lt;/b&gt; — the cell runs on the drives, IO board and camera of the configuration (%1). The robot moves only after Start or a jog in manual operation. The e-stop button here is not a safety function: the hardware e-stop chain is.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The hardware connects when this page is first shown.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Connecting to the hardware…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>connecting to the hardware</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The hardware cell could not be opened: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the hardware cell could not be opened: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1. Production is not possible yet (manual operation is): %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: waiting for the first camera frame…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The hardware cell is closed: drives disabled, conveyor and valve off.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1937,6 +1981,18 @@
     </message>
     <message>
         <source>Settings saved to %1. The virtual cell runs on its own simulated hardware and does not use them; colour changes made here apply to the open cell&apos;s camera at once.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Settings saved to %1. Devices, drives, geometry and gains take effect when DeltaPick is restarted; colour changes apply to the open cell&apos;s camera at once.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Calibration</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The calibration wizard works on the virtual rig&apos;s camera only. This cell runs on hardware; its calibration store is %1 (steps and acceptance limits: docs/vision.md).</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -975,6 +975,14 @@
         <source>Configuration: %1</source>
         <translation>پیکربندی: %1</translation>
     </message>
+    <message>
+        <source>could not write the default configuration to %1: %2</source>
+        <translation>نوشتن پیکربندی پیش‌فرض در %1 ممکن نشد: %2</translation>
+    </message>
+    <message>
+        <source>Configuration: %1 (first run: written with the defaults)</source>
+        <translation>پیکربندی: %1 (اجرای نخست: با مقادیر پیش‌فرض نوشته شد)</translation>
+    </message>
 </context>
 <context>
     <name>TrackLabels</name>
@@ -1317,6 +1325,42 @@
     <message>
         <source>Last %1 (%2): %3</source>
         <translation>آخرین %1 (%2): %3</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Hardware&lt;/b&gt; — the cell runs on the drives, IO board and camera of the configuration (%1). The robot moves only after Start or a jog in manual operation. The e-stop button here is not a safety function: the hardware e-stop chain is.</source>
+        <translation>&lt;b&gt;سخت‌افزار&lt;/b&gt; — سلول روی درایوها، بُرد ورودی/خروجی و دوربینِ پیکربندی (%1) کار می‌کند. ربات فقط پس از «شروع» یا حرکت دستی در حالت دستی حرکت می‌کند. دکمهٔ توقف اضطراری این‌جا یک عملکرد ایمنی نیست: زنجیرهٔ توقف اضطراری سخت‌افزاری است.</translation>
+    </message>
+    <message>
+        <source>The hardware connects when this page is first shown.</source>
+        <translation>سخت‌افزار هنگام نخستین نمایش این صفحه وصل می‌شود.</translation>
+    </message>
+    <message>
+        <source>Connecting to the hardware…</source>
+        <translation>در حال اتصال به سخت‌افزار…</translation>
+    </message>
+    <message>
+        <source>connecting to the hardware</source>
+        <translation>در حال اتصال به سخت‌افزار</translation>
+    </message>
+    <message>
+        <source>The hardware cell could not be opened: %1</source>
+        <translation>سلول سخت‌افزاری باز نشد: %1</translation>
+    </message>
+    <message>
+        <source>the hardware cell could not be opened: %1</source>
+        <translation>سلول سخت‌افزاری باز نشد: %1</translation>
+    </message>
+    <message>
+        <source>%1. Production is not possible yet (manual operation is): %2</source>
+        <translation>%1. تولید هنوز ممکن نیست (کار دستی ممکن است): %2</translation>
+    </message>
+    <message>
+        <source>%1: waiting for the first camera frame…</source>
+        <translation>%1: در انتظار نخستین فریم دوربین…</translation>
+    </message>
+    <message>
+        <source>The hardware cell is closed: drives disabled, conveyor and valve off.</source>
+        <translation>سلول سخت‌افزاری بسته شد: درایوها غیرفعال، نوار نقاله و شیر خاموش.</translation>
     </message>
 </context>
 <context>
@@ -1937,6 +1981,18 @@
     <message>
         <source>Settings saved to %1. The virtual cell runs on its own simulated hardware and does not use them; colour changes made here apply to the open cell&apos;s camera at once.</source>
         <translation>تنظیمات در %1 ذخیره شد. سلول کاری مجازی روی سخت‌افزار شبیه‌سازی‌شدهٔ خود کار می‌کند و از آن‌ها استفاده نمی‌کند؛ تغییرات رنگ که این‌جا انجام شود بی‌درنگ روی دوربین سلول کاری باز اعمال می‌شود.</translation>
+    </message>
+    <message>
+        <source>Settings saved to %1. Devices, drives, geometry and gains take effect when DeltaPick is restarted; colour changes apply to the open cell&apos;s camera at once.</source>
+        <translation>تنظیمات در %1 ذخیره شد. دستگاه‌ها، درایوها، هندسه و بهره‌ها پس از راه‌اندازی دوبارهٔ DeltaPick اعمال می‌شوند؛ تغییرات رنگ بی‌درنگ روی دوربین سلولِ باز اعمال می‌شوند.</translation>
+    </message>
+    <message>
+        <source>Calibration</source>
+        <translation>کالیبراسیون</translation>
+    </message>
+    <message>
+        <source>The calibration wizard works on the virtual rig&apos;s camera only. This cell runs on hardware; its calibration store is %1 (steps and acceptance limits: docs/vision.md).</source>
+        <translation>راهنمای کالیبراسیون فقط با دوربین سکوی مجازی کار می‌کند. این سلول روی سخت‌افزار کار می‌کند؛ انبارهٔ کالیبراسیون آن %1 است (گام‌ها و حدود پذیرش: docs/vision.md).</translation>
     </message>
 </context>
 <context>
