@@ -7,4 +7,4 @@ deltapick_add_core_library(config
     device_sections.h device_sections.cpp
     cell_sections.h cell_sections.cpp
     json_fields.h json_fields.cpp
-  LINKS deltapick::kinematics deltapick::control deltapick::drivebus Qt6::Core)
+  LINKS deltapick::files deltapick::kinematics deltapick::control deltapick::drivebus Qt6::Core)

@@ -4,6 +4,7 @@
 
 #include "core/config/bus_config_json.h"
 #include "core/config/config_migration.h"
+#include "core/files/atomic_file.h"
 
 #include <QDir>
 #include <QFile>
@@ -32,25 +33,7 @@ QString readBounded(const QString &path, QByteArray &data)
     return {};
 }
 
-QString writeAtomically(const QString &path, const QByteArray &data)
-{
-    const QFileInfo info(path);
-    if (!QDir().mkpath(info.absolutePath()))
-        return QStringLiteral("cannot create folder %1").arg(info.absolutePath());
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly))
-        return QStringLiteral("cannot write %1: %2").arg(path, file.errorString());
-    // Qt 6.4's commit() does not notice a failed flush of its write buffer (a full disk after a
-    // partial write): it would rename a truncated file over the old one. Flush and check first.
-    if (file.write(data) != data.size() || !file.flush() || file.size() != data.size()) {
-        const QString why = file.errorString();
-        file.cancelWriting();
-        return QStringLiteral("cannot write %1: %2").arg(path, why);
-    }
-    if (!file.commit())
-        return QStringLiteral("cannot save %1: %2").arg(path, file.errorString());
-    return {};
-}
+QString writeAtomically(const QString &path, const QByteArray &data) { return files::writeFileAtomically(path, data, files::Folder::Create); }
 
 /// Before `path` is overwritten in the current version: if it holds a file that declares another
 /// version, copy it (atomically) to its backup path. "" or the reason not to go on.

@@ -1,6 +1,7 @@
 #include "core/control/telemetry_csv.h"
 
-#include <QSaveFile>
+#include "core/files/atomic_file.h"
+
 
 #include <array>
 #include <charconv>
@@ -91,24 +92,12 @@ QByteArray telemetryCsvRow(const TelemetrySample &s)
 
 bool writeTelemetryCsv(const std::vector<TelemetrySample> &samples, const QString &path, QString *error)
 {
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly)) {
-        fail(error, QStringLiteral("cannot write %1: %2").arg(path, file.errorString()));
-        return false;
-    }
     QByteArray text = telemetryCsvHeader() + '\n';
     text.reserve(qsizetype(samples.size() + 1) * 400);
     for (const TelemetrySample &s : samples)
         text += telemetryCsvRow(s) + '\n';
-    // Qt 6.4's commit() does not notice a failed flush (a full disk): flush and check first.
-    if (file.write(text) != text.size() || !file.flush() || file.size() != text.size()) {
-        const QString why = file.errorString();
-        file.cancelWriting();
-        fail(error, QStringLiteral("cannot write %1: %2").arg(path, why));
-        return false;
-    }
-    if (!file.commit()) {
-        fail(error, QStringLiteral("cannot save %1: %2").arg(path, file.errorString()));
+    if (const QString why = files::writeFileAtomically(path, text); !why.isEmpty()) {
+        fail(error, why);
         return false;
     }
     return true;

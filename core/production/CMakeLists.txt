@@ -11,4 +11,4 @@ deltapick_add_core_library(production
     production_schema.h production_schema.cpp
     production_db.h production_db.cpp production_db_queries.cpp
   LINKS
-    Qt6::Core Qt6::Sql)
+    deltapick::files Qt6::Core Qt6::Sql)

@@ -1,7 +1,8 @@
 #include "core/production/production_csv.h"
 
+#include "core/files/atomic_file.h"
+
 #include <QDateTime>
-#include <QSaveFile>
 
 #include <cmath>
 
@@ -45,10 +46,6 @@ bool writeCsvFile(const QString &path, const QStringList &header, const QList<QS
     if (path.isEmpty())
         return fail(QStringLiteral("the path is empty"));
 
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly))
-        return fail(file.errorString());
-
     const auto line = [](const QStringList &fields) {
         QStringList quoted;
         quoted.reserve(fields.size());
@@ -56,16 +53,11 @@ bool writeCsvFile(const QString &path, const QStringList &header, const QList<QS
             quoted.append(csvField(f));
         return (quoted.join(QLatin1Char(',')) + QLatin1String("\r\n")).toUtf8();
     };
-    bool ok = file.write(line(header)) >= 0;
-    for (qsizetype i = 0; ok && i < rows.size(); ++i)
-        ok = file.write(line(rows[i])) >= 0;
-    if (!ok) {
-        const QString why = file.errorString();
-        file.cancelWriting();
+    QByteArray text = line(header);
+    for (const QStringList &row : rows)
+        text += line(row);
+    if (const QString why = files::writeFileAtomically(path, text); !why.isEmpty())
         return fail(why);
-    }
-    if (!file.commit())
-        return fail(file.errorString());
     return true;
 }
 

@@ -7,4 +7,4 @@ deltapick_add_core_library(teach
     reach_check.h reach_check.cpp
     program_host.h cell_program_host.h cell_program_host.cpp
     program_runner.h program_runner.cpp
-  LINKS deltapick::kinematics deltapick::config deltapick::cell Qt6::Core)
+  LINKS deltapick::files deltapick::kinematics deltapick::config deltapick::cell Qt6::Core)

@@ -1,4 +1,6 @@
 // Reading and writing the teach file, in the configuration file's style: every field checked with
+
+#include "core/files/atomic_file.h"
 // its full path and value, bounded reading, atomic writing that never truncates the old file.
 #include "core/teach/teach_file.h"
 
@@ -10,7 +12,6 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QSaveFile>
 
 #include <cmath>
 
@@ -133,26 +134,6 @@ TeachProgram readProgram(const QJsonValue &v, const QString &at, QStringList &er
         p.steps.push_back(readStep(steps.at(i), QStringLiteral("%1.steps[%2]").arg(at).arg(i), errors, warnings));
     r.reportUnknown({QStringLiteral("name"), QStringLiteral("steps")}, warnings);
     return p;
-}
-
-QString writeAtomically(const QString &path, const QByteArray &data)
-{
-    const QFileInfo info(path);
-    if (!QDir().mkpath(info.absolutePath()))
-        return QStringLiteral("cannot create folder %1").arg(info.absolutePath());
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly))
-        return QStringLiteral("cannot write %1: %2").arg(path, file.errorString());
-    // Qt 6.4's commit() does not notice a failed flush of its write buffer (a full disk after a
-    // partial write): it would rename a truncated file over the old one. Flush and check first.
-    if (file.write(data) != data.size() || !file.flush() || file.size() != data.size()) {
-        const QString why = file.errorString();
-        file.cancelWriting();
-        return QStringLiteral("cannot write %1: %2").arg(path, why);
-    }
-    if (!file.commit())
-        return QStringLiteral("cannot save %1: %2").arg(path, file.errorString());
-    return {};
 }
 
 } // namespace
@@ -284,7 +265,7 @@ QString saveTeachFile(const QString &path, const TeachDocument &document)
 {
     if (const QStringList errors = validateTeach(document); !errors.isEmpty())
         return QStringLiteral("not saved: %1").arg(errors.join(QStringLiteral("; ")));
-    return writeAtomically(path, teachToJson(document));
+    return files::writeFileAtomically(path, teachToJson(document), files::Folder::Create);
 }
 
 } // namespace deltapick::teach

@@ -48,4 +48,4 @@ deltapick_add_core_library(vision
     vision_worker.h vision_worker.cpp
   LINKS
     opencv_core opencv_imgproc opencv_calib3d opencv_videoio opencv_imgcodecs
-    Eigen3::Eigen Qt6::Core)
+    Eigen3::Eigen deltapick::files Qt6::Core)

@@ -1,10 +1,11 @@
 #include "core/vision/detector_params_io.h"
 
+#include "core/files/atomic_file.h"
+
 #include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QSaveFile>
 
 namespace deltapick::vision {
 
@@ -184,13 +185,7 @@ QString saveParams(const DetectorParams &params, const QString &path)
     const QStringList errors = validateParams(params);
     if (!errors.isEmpty())
         return QStringLiteral("not saved, invalid parameters: %1").arg(errors.join(QStringLiteral("; ")));
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly))
-        return QStringLiteral("cannot write %1: %2").arg(path, file.errorString());
-    file.write(paramsToJson(params));
-    if (!file.commit())
-        return QStringLiteral("cannot write %1: %2").arg(path, file.errorString());
-    return {};
+    return files::writeFileAtomically(path, paramsToJson(params));
 }
 
 } // namespace deltapick::vision

@@ -10,6 +10,8 @@
 #include <QJsonObject>
 #include <QTest>
 
+#include "file_size_limit.h"
+
 #include <csignal>
 #include <functional>
 
@@ -167,32 +169,6 @@ inline QByteArray version1File()
     return QJsonDocument(top).toJson();
 }
 
-/// Files larger than `bytes` cannot be written by this process while it lives (a full disk, as seen
-/// by the writer; unlike folder permissions this also holds for root).
-class FileSizeLimit
-{
-public:
-    explicit FileSizeLimit(rlim_t bytes)
-    {
-        getrlimit(RLIMIT_FSIZE, &m_saved);
-        m_oldHandler = std::signal(SIGXFSZ, SIG_IGN);
-        rlimit limit = m_saved;
-        limit.rlim_cur = bytes;
-        m_ok = setrlimit(RLIMIT_FSIZE, &limit) == 0;
-    }
-    ~FileSizeLimit()
-    {
-        setrlimit(RLIMIT_FSIZE, &m_saved);
-        std::signal(SIGXFSZ, m_oldHandler);
-    }
-    FileSizeLimit(const FileSizeLimit &) = delete;
-    FileSizeLimit &operator=(const FileSizeLimit &) = delete;
-    [[nodiscard]] bool ok() const { return m_ok; }
-
-private:
-    rlimit m_saved{};
-    void (*m_oldHandler)(int) = SIG_DFL;
-    bool m_ok = false;
-};
+using deltapick::testsupport::FileSizeLimit;
 
 } // namespace config_test

@@ -2,6 +2,7 @@
 // leaves a file that passes integrity_check; a full disk (max_page_count) and a read-only file make writes
 // fail without crashing, flip healthy() and call the error handler once, and recover; bad paths, foreign
 // files, newer schemas, invalid records and impossible CSV paths are refused with a reason.
+#include "file_size_limit.h"
 #include "core/production/production_db.h"
 
 #include "production_test_support.h"
@@ -273,6 +274,15 @@ private slots:
         QVERIFY(!db.exportPartsCsv(QString(), run, &error));
         QVERIFY(error.contains(QStringLiteral("empty")));
         QCOMPARE(QDir(dir.path()).entryList(QDir::AllEntries | QDir::NoDotAndDotDot | QDir::Hidden), before);
+
+        // A full disk after a partial write: refused, and no truncated export is left (QSaveFile's
+        // commit() renamed it into place: the failed flush of its buffer went unnoticed).
+        {
+            deltapick::testsupport::FileSizeLimit limit(64);
+            QVERIFY(limit.ok());
+            QVERIFY2(!db.exportPartsCsv(dir.filePath(QStringLiteral("full.csv")), run, &error), "a truncated export was reported as written");
+        }
+        QVERIFY(!QFile::exists(dir.filePath(QStringLiteral("full.csv"))));
 
         db.close();
         QVERIFY(!db.exportPartsCsv(dir.filePath(QStringLiteral("closed.csv")), run, &error));

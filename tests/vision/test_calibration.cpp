@@ -2,6 +2,7 @@
 // distortion roughly, RMS < 0.5 px), the belt plane (validation in mm on held-out corners), height-aware
 // mapping, belt direction and conveyor scale, and the belt → robot registration with noisy touches. The
 // store keeps each step with date, inputs and residuals, refuses missing, corrupt, old or outdated steps.
+#include "file_size_limit.h"
 #include "vision_test_support.h"
 
 #include "core/vision/calibration/calibration_json.h"
@@ -14,6 +15,7 @@
 #include <QJsonObject>
 #include <QJsonDocument>
 #include <QStandardPaths>
+#include <QFileInfo>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -248,6 +250,23 @@ private slots:
         QCOMPARE(checks[2].state, StepState::UpstreamChanged);
         QCOMPARE(checks[3].state, StepState::UpstreamChanged);
         QVERIFY(!store.readyForProduction(kConfig));
+    }
+
+    void store_fullDisk_leavesNoTruncatedStep()
+    {
+        QTemporaryDir dir;
+        CalibrationStore store(dir.path());
+        QCOMPARE(store.save(m_chain.intrinsics.calibration, kConfig), QString());
+        {
+            // The belt-plane file is far larger than this: a full disk after a partial write. Before
+            // the fix QSaveFile renamed the truncated file into the store.
+            deltapick::testsupport::FileSizeLimit limit(256);
+            QVERIFY(limit.ok());
+            QVERIFY(!store.save(m_chain.plane.calibration, kConfig).isEmpty());
+        }
+        QVERIFY(!QFileInfo::exists(store.filePath(CalibrationStep::BeltPlane)));
+        QCOMPARE(store.check(kConfig)[0].state, StepState::Ok);
+        QCOMPARE(store.check(kConfig)[1].state, StepState::Missing);
     }
 
     void store_refusesMissingCorruptEditedOldOrForeignSteps()

@@ -2,6 +2,7 @@
 // corrupt file refused with the current parameters kept, atomic saving, and revisions for live tuning.
 #include "core/vision/detector_params_io.h"
 #include "core/vision/detector_settings.h"
+#include "file_size_limit.h"
 
 #include <QDir>
 #include <QFile>
@@ -100,6 +101,18 @@ private slots:
         QVERIFY(!saveParams(p, path).isEmpty());
         QVERIFY(other.load(path).isEmpty()); // the good file is still there
         QCOMPARE(other.snapshot().params->maxAspect, 6.0);
+
+        // A full disk after a partial write: refused, and the good file stays (QSaveFile's commit()
+        // renamed the truncated file over it: the buffer's failed flush went unnoticed).
+        p.maxAspect = 5.0;
+        {
+            deltapick::testsupport::FileSizeLimit limit(64);
+            QVERIFY(limit.ok());
+            QVERIFY2(!saveParams(p, path).isEmpty(), "a truncated save was reported as saved");
+        }
+        QVERIFY(other.load(path).isEmpty());
+        QCOMPARE(other.snapshot().params->maxAspect, 6.0);
+        QCOMPARE(QDir(dir.path()).entryList(QDir::Files), QStringList{QStringLiteral("detector.json")});
     }
 
     void liveTuning_publishesImmutableSnapshotsWithRevisions()

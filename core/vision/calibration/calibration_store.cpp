@@ -1,5 +1,7 @@
 #include "core/vision/calibration/calibration_store.h"
 
+#include "core/files/atomic_file.h"
+
 #include "core/vision/calibration/calibration_json.h"
 
 #include <QCryptographicHash>
@@ -7,7 +9,6 @@
 #include <QFile>
 #include <QFileInfo>
 #include <QJsonDocument>
-#include <QSaveFile>
 
 namespace deltapick::vision {
 
@@ -156,13 +157,7 @@ QString writeStep(const CalibrationStore &store, CalibrationStep step, const Ste
                           {QStringLiteral("inputs"), json.inputs},
                           {QStringLiteral("result"), json.result},
                           {QStringLiteral("residuals"), json.residuals}};
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly))
-        return QStringLiteral("cannot write %1: %2").arg(path, file.errorString());
-    file.write(QJsonDocument(top).toJson(QJsonDocument::Indented));
-    if (!file.commit())
-        return QStringLiteral("cannot write %1: %2").arg(path, file.errorString());
-    return {};
+    return files::writeFileAtomically(path, QJsonDocument(top).toJson(QJsonDocument::Indented));
 }
 
 double maxAgeDays(const StalenessPolicy &p, CalibrationStep step)
