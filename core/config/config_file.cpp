@@ -143,7 +143,7 @@ StartupLoad loadAtStartup(const QString &path, bool explicitPath)
 
 QString defaultConfigPath()
 {
-    return QStandardPaths::writableLocation(QStandardPaths::AppConfigLocation) + QStringLiteral("/deltapick.json");
+    return files::userConfigDirectory() + QStringLiteral("/deltapick.json");
 }
 
 } // namespace deltapick::config

@@ -3,8 +3,19 @@
 #include <QDir>
 #include <QFileInfo>
 #include <QSaveFile>
+#include <QStandardPaths>
 
 namespace deltapick::files {
+
+QString userConfigDirectory()
+{
+    return QStandardPaths::writableLocation(QStandardPaths::GenericConfigLocation) + QStringLiteral("/deltapick");
+}
+
+QString userDataDirectory()
+{
+    return QStandardPaths::writableLocation(QStandardPaths::GenericDataLocation) + QStringLiteral("/deltapick");
+}
 
 QString writeFileAtomically(const QString &path, const QByteArray &data, Folder folder)
 {

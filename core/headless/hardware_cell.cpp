@@ -1,5 +1,7 @@
 #include "core/headless/hardware_cell.h"
 
+#include "core/files/atomic_file.h"
+
 #include "core/vision/detector_params_io.h"
 #include "core/vision/opencv_camera.h"
 
@@ -43,7 +45,7 @@ QString hardwareCalibrationDirectory(const config::AppConfig &config)
 {
     if (!config.cell.calibrationDirectory.isEmpty())
         return config.cell.calibrationDirectory;
-    return QStandardPaths::writableLocation(QStandardPaths::GenericDataLocation) + QStringLiteral("/deltapick/calibration");
+    return files::userDataDirectory() + QStringLiteral("/calibration");
 }
 
 HardwareCell::HardwareCell(HardwareCellOptions options, QObject *parent) : CellAssembly(parent), m_options(std::move(options)) {}

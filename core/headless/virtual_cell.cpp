@@ -1,5 +1,7 @@
 #include "core/headless/virtual_cell.h"
 
+#include "core/files/atomic_file.h"
+
 #include "core/rig/camera/cell_layout.h"
 #include "core/rig/camera/detector_params_for.h"
 
@@ -51,7 +53,7 @@ bool VirtualCell::open(QString *error)
     m_cameraSettings.seed = m_options.seed;
     QString dir = m_options.calibrationDirectory;
     if (dir.isEmpty())
-        dir = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + QStringLiteral("/virtual-cell-calibration");
+        dir = files::userDataDirectory() + QStringLiteral("/virtual-cell-calibration");
     m_calibration = rig::loadCellCalibration(dir, rig::cameraConfigHash(m_cameraSettings));
     if (!m_calibration.ok) {
         m_calibration = rig::commissionVirtualCell(rc.cell, m_cameraSettings, dir, m_options.seed);

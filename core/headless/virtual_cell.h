@@ -25,7 +25,7 @@ struct VirtualCellOptions
     /// One RS485 adapter per drive by default: 14 ms control cycles instead of 57 ms on one shared
     /// bus, which halves the touchdown error on a moving belt (docs/cell.md).
     rig::BusTopology topology = rig::BusTopology::BusPerDrive;
-    QString calibrationDirectory;    ///< empty: AppDataLocation/virtual-cell-calibration
+    QString calibrationDirectory;    ///< empty: files::userDataDirectory()/virtual-cell-calibration
     QString databasePath;            ///< empty: no database
     bool keepImages = false;         ///< vision results carry their frame (the GUI's live view)
 };

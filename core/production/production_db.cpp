@@ -1,5 +1,7 @@
 #include "core/production/production_db.h"
 
+#include "core/files/atomic_file.h"
+
 #include "core/production/production_schema.h"
 
 #include <QDateTime>
@@ -74,8 +76,7 @@ ProductionDb::~ProductionDb()
 
 QString ProductionDb::defaultPath()
 {
-    return QStandardPaths::writableLocation(QStandardPaths::AppDataLocation)
-           + QStringLiteral("/production.sqlite");
+    return files::userDataDirectory() + QStringLiteral("/production.sqlite");
 }
 
 bool ProductionDb::open(const QString &path, QString *error)

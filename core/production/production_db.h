@@ -39,7 +39,7 @@ public:
     ProductionDb(const ProductionDb &) = delete;
     ProductionDb &operator=(const ProductionDb &) = delete;
 
-    /// QStandardPaths::AppDataLocation + "/production.sqlite".
+    /// files::userDataDirectory() + "/production.sqlite".
     static QString defaultPath();
 
     /// Opens (creating the folder and the file if missing) the database at @p path and migrates it to

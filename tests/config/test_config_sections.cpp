@@ -6,6 +6,7 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QStandardPaths>
 #include <QTest>
 
 using namespace deltapick::config;
@@ -147,6 +148,14 @@ private slots:
         const ConfigLoadResult r = configFromJson(json);
         QVERIFY(!r.ok);
         QVERIFY2(r.errors.value(0).startsWith(expected), qPrintable(r.errors.join(QLatin1Char('\n'))));
+    }
+
+    void defaultConfigPath_isTheDocumentedOne()
+    {
+        // $XDG_CONFIG_HOME/deltapick/deltapick.json, as docs/install.md says; Qt's AppConfigLocation
+        // made it ~/.config/DeltaPick/deltapick/deltapick.json (found by the package check).
+        QCOMPARE(defaultConfigPath(), QStandardPaths::writableLocation(QStandardPaths::GenericConfigLocation)
+                                          + QStringLiteral("/deltapick/deltapick.json"));
     }
 
     void detectorParamsPath_isRelativeToTheConfigFolder()

@@ -64,9 +64,10 @@ private slots:
             QCOMPARE(q.value(0).toInt(), 1);
         }));
         QVERIFY(ProductionDb::defaultPath().endsWith(QStringLiteral("/production.sqlite")));
+        // In the documented place, $XDG_DATA_HOME/deltapick (Qt's AppDataLocation adds "DeltaPick/").
         QCOMPARE(ProductionDb::defaultPath(),
-                 QStandardPaths::writableLocation(QStandardPaths::AppDataLocation)
-                     + QStringLiteral("/production.sqlite"));
+                 QStandardPaths::writableLocation(QStandardPaths::GenericDataLocation)
+                     + QStringLiteral("/deltapick/production.sqlite"));
     }
 
     void roundTrip_partsAlarmsStateChangesRuns()

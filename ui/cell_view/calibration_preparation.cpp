@@ -1,5 +1,6 @@
 #include "ui/cell_view/calibration_preparation.h"
 
+#include "core/files/atomic_file.h"
 #include "core/rig/camera/cell_layout.h"
 #include "core/rig/camera/rig_calibration.h"
 
@@ -11,7 +12,7 @@ QString calibrationDirectoryFor(const headless::VirtualCellOptions &options)
 {
     if (!options.calibrationDirectory.isEmpty())
         return options.calibrationDirectory;
-    return QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + QStringLiteral("/virtual-cell-calibration");
+    return files::userDataDirectory() + QStringLiteral("/virtual-cell-calibration");
 }
 
 CalibrationPreparation prepareCalibration(const headless::VirtualCellOptions &options)

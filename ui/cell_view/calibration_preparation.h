@@ -21,7 +21,7 @@ struct CalibrationPreparation
 };
 
 /// The calibration store VirtualCell::open() reads for `options` (its calibrationDirectory, else
-/// AppDataLocation/virtual-cell-calibration).
+/// files::userDataDirectory()/virtual-cell-calibration).
 [[nodiscard]] QString calibrationDirectoryFor(const headless::VirtualCellOptions &options);
 
 /// Makes sure the store for `options` holds a valid commissioned calibration (see above).
