@@ -186,7 +186,9 @@ private slots:
         QElapsedTimer t;
         t.start();
         m_h.vc().motion()->invoke([nan](control::MotionController &c) { c.runTrajectory(nan); });
-        QVERIFY(finished.wait(5000));
+        // The refusal is emitted in the motion thread, possibly before wait() starts: wait() only
+        // counts a new emission (the fresh-clone CI saw this race once).
+        QVERIFY(!finished.isEmpty() || finished.wait(5000));
         const double ms = double(t.nsecsElapsed()) * 1e-6;
         const bool completed = finished.at(0).at(0).toBool();
         const QString message = finished.at(0).at(1).toString();
