@@ -31,7 +31,7 @@ add_library(fuzz_vision_parsers STATIC
   ${_vision_dir}/detector_params_io.cpp
   ${_vision_dir}/detection_types.cpp)
 target_include_directories(fuzz_vision_parsers PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(fuzz_vision_parsers PUBLIC opencv_core Eigen3::Eigen Qt6::Core PRIVATE deltapick::defaults)
+target_link_libraries(fuzz_vision_parsers PUBLIC opencv_core Eigen3::Eigen deltapick::files Qt6::Core PRIVATE deltapick::defaults)
 target_compile_options(fuzz_vision_parsers PRIVATE ${_fuzz_lib_flags})
 
 add_custom_target(deltapick_fuzz_targets)
@@ -87,7 +87,7 @@ if(EXISTS ${_teach_dir}/teach_file.h)
   add_library(fuzz_teach_parsers STATIC
     ${_teach_dir}/teach_file.cpp ${_teach_dir}/teach_types.cpp ${PROJECT_SOURCE_DIR}/core/config/json_fields.cpp)
   target_include_directories(fuzz_teach_parsers PUBLIC ${PROJECT_SOURCE_DIR})
-  target_link_libraries(fuzz_teach_parsers PUBLIC deltapick::kinematics Qt6::Core PRIVATE deltapick::defaults)
+  target_link_libraries(fuzz_teach_parsers PUBLIC deltapick::kinematics deltapick::files Qt6::Core PRIVATE deltapick::defaults)
   target_compile_options(fuzz_teach_parsers PRIVATE ${_fuzz_lib_flags})
   deltapick_add_fuzzer(NAME fuzz_teach_file SOURCES fuzz_teach_file.cpp LIBS fuzz_teach_parsers MAX_LEN 8192)
 endif()
