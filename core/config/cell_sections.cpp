@@ -81,6 +81,7 @@ void readCellSection(FieldReader &root, CellSiteConfig &cell, QStringList &error
     r.number("beltSpeed", cell.beltSpeed, [fullScale](double v) { return v > 0 && v <= fullScale; },
              "must be > 0 and at most fullScaleBeltSpeed m/s");
     readBool(r, object, "vacuumSwitchFitted", cell.vacuumSwitchFitted);
+    r.number("beltWidth", cell.beltWidth, [](double v) { return v > 0 && v <= 10; }, "must be in (0, 10] m");
     r.numberArray("waitPose", cell.waitPose, finiteMetres, "must be a finite pose [x, y, z m, φ rad] within 10 m");
     r.string("calibrationDirectory", cell.calibrationDirectory);
     bool hasBins = false;
@@ -107,6 +108,7 @@ void readCellSection(FieldReader &root, CellSiteConfig &cell, QStringList &error
             cell.bins = read;
     }
     r.reportUnknown({QStringLiteral("beltSpeed"), QStringLiteral("fullScaleBeltSpeed"), QStringLiteral("vacuumSwitchFitted"),
+                     QStringLiteral("beltWidth"),
                      QStringLiteral("waitPose"), QStringLiteral("bins"), QStringLiteral("calibrationDirectory")},
                     warnings);
 }
@@ -126,6 +128,7 @@ QJsonObject cellToJson(const CellSiteConfig &cell)
     return QJsonObject{{QStringLiteral("beltSpeed"), cell.beltSpeed},
                        {QStringLiteral("fullScaleBeltSpeed"), cell.fullScaleBeltSpeed},
                        {QStringLiteral("vacuumSwitchFitted"), cell.vacuumSwitchFitted},
+                       {QStringLiteral("beltWidth"), cell.beltWidth},
                        {QStringLiteral("waitPose"), poseToJson(cell.waitPose)},
                        {QStringLiteral("bins"), bins},
                        {QStringLiteral("calibrationDirectory"), cell.calibrationDirectory}};

@@ -44,6 +44,7 @@ struct CellSiteConfig
     double beltSpeed = 0.15;           ///< production set-point [m/s], (0, fullScaleBeltSpeed]
     double fullScaleBeltSpeed = 0.30;  ///< belt speed at the IO board's full-scale set-point [m/s]
     bool vacuumSwitchFitted = true;    ///< false: picks are confirmed by timing only
+    double beltWidth = 0.30;           ///< belt width [m], for the robot view only (planning uses the calibration)
     /// Where the robot waits at the start [m, rad]: above the belt, upstream of the pick window.
     std::array<double, 4> waitPose{-0.15, 0.0, -0.74, 0.0};
     /// The defaults are the virtual cell's (belt surface at z = −0.80 m): measure them on a real one.

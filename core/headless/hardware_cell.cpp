@@ -155,7 +155,7 @@ QString HardwareCell::devicesDescription() const
 
 double HardwareCell::beltWidth() const
 {
-    return 0.30; // drawn only; the cell plans from the calibration, not from this
+    return m_options.config.cell.beltWidth; // drawn only; the cell plans from the calibration
 }
 
 cell::CellConfig HardwareCell::cellConfig() const

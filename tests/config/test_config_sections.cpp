@@ -81,6 +81,7 @@ private slots:
         c.cell.beltSpeed = 0.1;
         c.cell.fullScaleBeltSpeed = 0.4;
         c.cell.vacuumSwitchFitted = false;
+        c.cell.beltWidth = 0.45;
         c.cell.waitPose = {-0.1, 0.01, -0.7, 0.2};
         c.cell.bins = {{QStringLiteral("red"), {0.0, 0.3, -0.7, 0.0}}};
         c.cell.calibrationDirectory = QStringLiteral("/var/lib/deltapick/calibration");
@@ -94,6 +95,7 @@ private slots:
         QCOMPARE(r.config.cell.beltSpeed, 0.1);
         QCOMPARE(r.config.cell.fullScaleBeltSpeed, 0.4);
         QCOMPARE(r.config.cell.vacuumSwitchFitted, false);
+        QCOMPARE(r.config.cell.beltWidth, 0.45);
         QCOMPARE(r.config.cell.waitPose[3], 0.2);
         QCOMPARE(r.config.cell.bins.size(), 1);
         QCOMPARE(r.config.cell.bins[0].name, QStringLiteral("red"));
