@@ -1,6 +1,7 @@
 #include "core/headless/headless_run.h"
 
 #include "core/production/statistics.h"
+#include "core/rig/camera/cell_layout.h"
 
 #include <QCoreApplication>
 #include <QElapsedTimer>
@@ -81,6 +82,9 @@ void addHeadlessOptions(QCommandLineParser &parser)
     parser.addOption({QStringLiteral("db"), QStringLiteral("Production database (headless; default: none)."), QStringLiteral("PATH")});
     parser.addOption({QStringLiteral("calibration-dir"), QStringLiteral("Calibration store of the virtual cell."), QStringLiteral("DIR")});
     parser.addOption({QStringLiteral("timeout"), QStringLiteral("Give up after this many seconds (headless; default from parts and rate)."), QStringLiteral("S")});
+    parser.addOption({QStringLiteral("camera-fps"), QStringLiteral("Frame rate [5, 60] of the rig's rendered camera (headless; default 30)."), QStringLiteral("FPS")});
+    parser.addOption({QStringLiteral("rss-warmup"), QStringLiteral("Seconds of running before resident memory is sampled (headless soak; default 20)."), QStringLiteral("S")});
+    parser.addOption({QStringLiteral("speed-override"), QStringLiteral("Production speed override [0.2, 1]: pick moves take 1/override of their time (headless; default 1)."), QStringLiteral("F")});
     parser.addOption({QStringLiteral("crc-errors"), QStringLiteral("Fraction [0, 1] of drive replies with a damaged CRC, on every bus (headless)."), QStringLiteral("P")});
     parser.addOption({QStringLiteral("duration"), QStringLiteral("Run for this many seconds with endless parts instead of --parts (headless soak)."), QStringLiteral("S")});
 }
@@ -111,6 +115,12 @@ HeadlessOptions parseHeadlessOptions(const QCommandLineParser &parser, QString *
         number("crc-errors", 0, 1, o.crcErrors);
     if (parser.isSet(QStringLiteral("duration")))
         number("duration", 1, 1e6, o.duration);
+    if (parser.isSet(QStringLiteral("camera-fps")))
+        number("camera-fps", 5, 60, o.cell.cameraFps);
+    if (parser.isSet(QStringLiteral("rss-warmup")))
+        number("rss-warmup", 0, 1e6, o.rssWarmup);
+    if (parser.isSet(QStringLiteral("speed-override")))
+        number("speed-override", 0.2, 1, o.cell.speedOverride);
     o.cell.parts = o.duration > 0 ? 0 : std::uint64_t(parts);
     o.cell.beltSpeed = speed * 1e-3;
     o.cell.partRate = rate;
@@ -314,6 +324,11 @@ HeadlessReport runHeadless(const HeadlessOptions &o, QTextStream &out)
     report.rssEndKb = rssEnd;
     report.rssStartKb = rssSamples.empty() ? rssEnd : rssSamples.front();
     report.rssMaxKb = std::max(rssEnd, rssSamples.empty() ? rssEnd : *std::max_element(rssSamples.begin(), rssSamples.end()));
+    // The resident memory over the run, at most ~60 points (every stride-th sample), for the soak's record.
+    const std::size_t rssStride = std::max<std::size_t>(1, (rssSamples.size() + 59) / 60);
+    QJsonArray rssCurve;
+    for (std::size_t i = 0; i < rssSamples.size(); i += rssStride)
+        rssCurve.append(rssSamples[i]);
     std::uint64_t rigCorrupted = 0, rigRequests = 0;
     for (const auto &b : rig->busStatistics()) {
         rigCorrupted += b.corruptedReplies;
@@ -400,6 +415,8 @@ HeadlessReport runHeadless(const HeadlessOptions &o, QTextStream &out)
         {QStringLiteral("end_state"), endState},
         {QStringLiteral("end_reason"), endReason},
         {QStringLiteral("belt_speed_mm_s"), o.cell.beltSpeed * 1e3},
+        {QStringLiteral("speed_override"), o.cell.speedOverride},
+        {QStringLiteral("camera_fps"), o.cell.cameraFps > 0.0 ? o.cell.cameraFps : rig::defaultRigCamera().fps},
         {QStringLiteral("part_rate"), o.cell.partRate},
         {QStringLiteral("parts"), qint64(o.cell.parts)},
         {QStringLiteral("seed"), qint64(o.cell.seed)},
@@ -440,6 +457,9 @@ HeadlessReport runHeadless(const HeadlessOptions &o, QTextStream &out)
         {QStringLiteral("rss_end_kb"), report.rssEndKb},
         {QStringLiteral("rss_max_kb"), report.rssMaxKb},
         {QStringLiteral("rss_samples"), qint64(rssSamples.size())},
+        {QStringLiteral("rss_warmup_s"), o.rssWarmup},
+        {QStringLiteral("rss_curve_kb"), rssCurve},
+        {QStringLiteral("rss_curve_period_s"), double(rssStride) * o.rssPeriod},
         {QStringLiteral("drive_commands_while_faulted"), qint64(commandsWhileFaulted)},
         {QStringLiteral("unsafe_events"), qint64(report.unsafeEvents)},
         {QStringLiteral("wall_s"), double(wall.elapsed()) * 1e-3},

@@ -51,6 +51,8 @@ bool VirtualCell::open(QString *error)
     // Calibration: the stored chain if it is valid for this camera, else commission the virtual cell.
     m_cameraSettings = rig::defaultRigCamera();
     m_cameraSettings.seed = m_options.seed;
+    if (m_options.cameraFps > 0.0)
+        m_cameraSettings.fps = m_options.cameraFps;
     QString dir = m_options.calibrationDirectory;
     if (dir.isEmpty())
         dir = files::userDataDirectory() + QStringLiteral("/virtual-cell-calibration");
@@ -151,9 +153,13 @@ cell::CellConfig VirtualCell::cellConfig() const
     c.classNames = m_classNames;
     c.tracker.scale = m_calibration.motion.scale;
     c.tracker.framePeriod = 1.0 / m_cameraSettings.fps;
+    if (m_options.speedOverride > 0.0 && m_options.speedOverride < 1.0)
+        c.planner.timeMargin /= m_options.speedOverride;
     const auto [viewMin, viewMax] = rig::viewRangeAlongBelt(*m_calibration.mapping, m_cameraSettings.camera.imageSize, 0.02);
     c.tracker.viewMinX = viewMin;
     c.tracker.viewMaxX = viewMax;
+    if (m_options.tuneCell)
+        m_options.tuneCell(c);
     return c;
 }
 

@@ -12,6 +12,7 @@
 
 #include <QString>
 
+#include <functional>
 #include <memory>
 
 namespace deltapick::headless {
@@ -28,6 +29,15 @@ struct VirtualCellOptions
     QString calibrationDirectory;    ///< empty: files::userDataDirectory()/virtual-cell-calibration
     QString databasePath;            ///< empty: no database
     bool keepImages = false;         ///< vision results carry their frame (the GUI's live view)
+    /// Frame rate of the rendered camera [1/s]; 0: the rig's camera (30 fps). Lower it where rendering and
+    /// vision do not keep up (an ASan build on two cores, docs/reliability.md "## Soak").
+    double cameraFps = 0.0;
+    /// Production speed override (0, 1]: the pick cycle's moves take 1/override of their planned time, as
+    /// on a robot controller's override (a slow PC keeps its following error inside the limit).
+    double speedOverride = 1.0;
+    /// Applied to the cell's configuration last, before the cell is built (tests and tools that need a
+    /// setting the options above do not carry).
+    std::function<void(cell::CellConfig &)> tuneCell;
 };
 
 class VirtualCell final : public CellAssembly
