@@ -20,10 +20,22 @@ if [ ! -x "$bin" ]; then
   exit 2
 fi
 
+# Under ASan/UBSan (cmake --preset asan): leaks are reported at exit and fail the run (the third-party
+# simavr leak is suppressed, tests/io/lsan-simavr.supp says why); the first undefined behaviour ends it.
+repo=$(cd "$(dirname "$0")/../.." && pwd)
+# ASan holds freed memory in a quarantine (256 MB by default) that fills for minutes and reads as growth of
+# the resident memory; 64 MB fills within the warm-up (the camera alone frees ~27 MB/s).
+export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:quarantine_size_mb=64}
+export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$repo/tests/io/lsan-simavr.supp:print_suppressions=0}
+export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+
 log=$(mktemp)
 trap 'rm -f "$log"' EXIT
+# Memory is compared from the end of a warm-up of 20 s, or a twelfth of a long run (an allocator, ASan's
+# above all, takes minutes to reach its steady state): 300 s of a one-hour soak.
+warmup=$(( seconds / 12 > 20 ? seconds / 12 : 20 ))
 QT_QPA_PLATFORM=${QT_QPA_PLATFORM:-offscreen} "$bin" --headless --duration "$seconds" --belt-speed 150 \
-  --crc-errors 0.01 "$@" | tee "$log"
+  --crc-errors 0.01 --rss-warmup "$warmup" "$@" | tee "$log"
 rc=${PIPESTATUS[0]}
 
 json=$(grep '^{.*"benchmark":"cell-run"' "$log" | tail -n 1)
