@@ -170,6 +170,7 @@ private:
     /// Leaves Manual for Starting (start()): valve closed, conveyor stopped, tracker cleared.
     void leaveManual();
     void schedule();
+    [[nodiscard]] double planLead() const; ///< [s] now to the start of the next pick: planLead or the planning time
     bool commandPick(int trackId, double now);
     void finishPick(bool motionCompleted, const QString &why);
     void decide(const vision::Track &track, bool picked, const QString &reason, double cycleTime, double latency,
@@ -209,6 +210,7 @@ private:
     QHash<int, QString> m_skipped;      ///< tracks left alone, and why
     double m_nextPlanAt = 0.0;          ///< earliest time a NotYet part is worth planning again
     bool m_waitingForUpstream = false;  ///< the last plan said "not yet"
+    double m_planCost = 0.0;            ///< [s] recent worst planning time (decays); widens the plan lead
     double m_lastVision = 0.0;          ///< [s] newest result's arrival
     double m_lastExposure = 0.0;        ///< [s] newest result's mid-exposure
     double m_lastFrameLatency = 0.0;    ///< [s] its mid-exposure → arrival here

@@ -13,6 +13,11 @@ Q_DECLARE_LOGGING_CATEGORY(lcCell)
 
 namespace deltapick::cell {
 
+namespace {
+/// [s] a plan must be ready this long before its start: the trajectory still has to reach the motion thread.
+constexpr double kPlanMargin = 0.01;
+} // namespace
+
 void CellController::onVision(const std::shared_ptr<const vision::VisionResult> &result)
 {
     if (!result)
@@ -55,6 +60,11 @@ void CellController::onVision(const std::shared_ptr<const vision::VisionResult> 
         schedule();
 }
 
+double CellController::planLead() const
+{
+    return std::max(m_config.planLead, 2.0 * m_planCost + kPlanMargin);
+}
+
 void CellController::schedule()
 {
     if (m_active || m_motion != Motion::None || m_motionState != control::MotionState::Enabled)
@@ -84,7 +94,10 @@ void CellController::schedule()
 
 bool CellController::commandPick(int trackId, double now)
 {
-    const double startAt = now + m_config.planLead;
+    // The pick starts planLead after now, or later where planning itself takes longer on this PC (a
+    // loaded or slow machine, a sanitizer build): a trajectory that reaches the motion thread after its
+    // start is refused, and with a fixed lead every pick was.
+    const double startAt = now + planLead();
     const double counts = m_dev.clock->countsAt(startAt);
     const auto predicted = m_tracker.predictAtCounts(trackId, counts);
     const auto track = m_tracker.track(trackId);
@@ -103,6 +116,15 @@ bool CellController::commandPick(int trackId, double now)
     request.pickPhi = oriented ? PickPlanner::pickAngleFor(partAngle, bin.place.phi) : bin.place.phi;
     request.place = bin.place;
     const PickPlan plan = m_planner.plan(request);
+    const double planned = vision::steadyNow();
+    m_planCost = std::max(planned - now, 0.98 * m_planCost);
+    if (plan.verdict == PlanVerdict::Ok && planned > startAt - kPlanMargin) {
+        qCDebug(lcCell, "part %d: the plan took %.0f ms, past its start; planning again with a lead of %.0f ms", trackId,
+                (planned - now) * 1e3, planLead() * 1e3);
+        m_nextPlanAt = planned;
+        m_waitingForUpstream = true; // look again at the next tick, from this part on
+        return false;
+    }
     if (plan.verdict != PlanVerdict::NotYet)
         qCDebug(lcCell, "part %d (class %d, %d hits, last seen %.2f s ago) at (%.3f, %.3f, %.3f) m: %s %s", trackId, track->classIndex,
                 track->hits, now - track->lastSeen, request.partAtStart.x(), request.partAtStart.y(), request.partAtStart.z(),

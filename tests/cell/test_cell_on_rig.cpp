@@ -4,6 +4,8 @@
 #include "core/headless/headless_run.h"
 
 #include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
@@ -85,6 +87,28 @@ private slots:
         QVERIFY(db.open(dir.path() + QStringLiteral("/production.sqlite")));
         QCOMPARE(std::uint64_t(db.statistics(0).picked), r.picked);
         QVERIFY(db.alarms(0, 0, false).size() >= 3);
+    }
+
+    /// Bug: the pick started a fixed 60 ms after planning began. Where planning itself took longer (a
+    /// loaded or slow PC; an ASan build on two cores took ~150 ms), every trajectory reached the motion
+    /// thread after its start and was refused: the cell picked nothing. The final check sampled 1000 times
+    /// finer makes planning that slow here; the lead now follows the measured planning time.
+    void slowPlanning_widensTheLead_insteadOfRefusingEveryPick()
+    {
+        QTemporaryDir dir;
+        headless::HeadlessOptions o;
+        o.cell.parts = 8;
+        o.cell.beltSpeed = 0.10;
+        o.cell.partRate = 0.5;
+        o.cell.seed = 9;
+        o.cell.tuneCell = [](cell::CellConfig &c) { c.planner.checkStep /= 1000.0; };
+        const auto r = run(o, dir.path());
+        QVERIFY2(r.error.isEmpty(), qPrintable(r.error));
+        const QJsonObject misses = r.json.value(QStringLiteral("misses")).toObject();
+        qInfo("picked %llu, aborted %d", static_cast<unsigned long long>(r.picked), misses.value(QStringLiteral("aborted")).toInt());
+        QCOMPARE(r.doublePicks, std::uint64_t(0));
+        QVERIFY2(r.picked >= 5, qPrintable(QString::fromUtf8(QJsonDocument(r.json).toJson(QJsonDocument::Compact))));
+        QVERIFY(misses.value(QStringLiteral("aborted")).toInt() <= 1);
     }
 };
 
