@@ -15,6 +15,9 @@ fi
 bin=$1
 seconds=$2
 shift 2
+case $seconds in
+  ''|*[!0-9]*) echo "run-soak: <seconds> must be a whole number of seconds, not '$seconds'" >&2; exit 2 ;;
+esac
 if [ ! -x "$bin" ]; then
   echo "run-soak: $bin is not an executable" >&2
   exit 2
