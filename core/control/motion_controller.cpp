@@ -15,6 +15,7 @@
 #include <QEventLoop>
 #include <QLoggingCategory>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -41,6 +42,7 @@ MotionController::MotionController(const MotionConfig &config, std::shared_ptr<T
     , m_limiter(config.limiterConfig())
     , m_cycleTimer(this)
     , m_reconnectTimer(this)
+    , m_phaseDeadline(this)
 {
     qRegisterMetaType<MotionState>();
     qRegisterMetaType<CycleStatistics>();
@@ -56,6 +58,8 @@ MotionController::MotionController(const MotionConfig &config, std::shared_ptr<T
     connect(&m_cycleTimer, &QTimer::timeout, this, &MotionController::startCycle);
     m_reconnectTimer.setInterval(1000);
     connect(&m_reconnectTimer, &QTimer::timeout, this, &MotionController::connectDrives);
+    m_phaseDeadline.setSingleShot(true);
+    connect(&m_phaseDeadline, &QTimer::timeout, this, &MotionController::onPhaseDeadline);
 }
 
 MotionController::~MotionController()
@@ -123,6 +127,7 @@ void MotionController::startCycle()
             onBatchFinished(b, token, failed);
         }
     }
+    armPhaseDeadline();
 }
 
 void MotionController::onBatchFinished(int bus, quint64 token, const TransactionResults &results)
@@ -175,6 +180,7 @@ void MotionController::onBatchFinished(int bus, quint64 token, const Transaction
                 if (!m_buses[b]->submit(m_sequences.front().step(m_config.buses[b]), t))
                     onBatchFinished(b, t, {});
             }
+            armPhaseDeadline();
             return;
         }
         finishCycle();
@@ -509,6 +515,7 @@ void MotionController::startWrites()
         if (!m_buses[b]->submit(cyclicWriteBatch(m_config.buses[b], m_command), token))
             onBatchFinished(b, token, {});
     }
+    armPhaseDeadline();
 }
 
 void MotionController::finishCycle()
@@ -532,6 +539,7 @@ void MotionController::finishCycle()
         m_telemetry->push(s);
     }
     ++m_cycle;
+    m_phaseDeadline.stop();
     if (m_cycle % 25 == 0)
         emit statisticsUpdated(m_stats.compute());
     m_phase = Phase::Idle;
@@ -547,6 +555,7 @@ void MotionController::onBusLost(int bus, const QString &reason)
     qCWarning(lcMotion) << message;
     raiseFault(message, false);
     m_phase = Phase::Idle;
+    m_phaseDeadline.stop();
     ++m_token;
     m_sequences.clear();
     m_buses[bus]->close();
@@ -558,6 +567,49 @@ void MotionController::onBusLost(int bus, const QString &reason)
     }
     setState(MotionState::Disconnected, message + QStringLiteral("; reconnecting"));
     m_reconnectTimer.start();
+}
+
+void MotionController::armPhaseDeadline()
+{
+    if (m_phase == Phase::Idle) {
+        m_phaseDeadline.stop();
+        return;
+    }
+    int ms = 0;
+    for (const DriveBus *bus : m_buses) {
+        const int perTransaction = m_config.phaseDeadlinePerTransactionMs > 0 ? m_config.phaseDeadlinePerTransactionMs
+                                                                              : bus->transactionGuardMs() + bus->config().timeoutMs;
+        if (bus->busy())
+            ms = std::max(ms, bus->batchSize() * perTransaction + 100);
+    }
+    if (ms == 0)
+        return; // every batch has reported already (a new phase may have armed its own)
+    m_phaseDeadlineMs = ms;
+    m_phaseDeadline.start(ms);
+}
+
+void MotionController::onPhaseDeadline()
+{
+    if (m_phase == Phase::Idle)
+        return;
+    // A batch that does not report leaves the drives with their last speed command and this loop
+    // waiting: the one thing the control loop must never do. Treat the bus as lost: fault, close it,
+    // quick-stop the drives that can still hear us, reconnect.
+    int first = -1;
+    for (int b = 0; b < int(m_buses.size()); ++b) {
+        if (!m_buses[b]->busy())
+            continue;
+        if (first < 0)
+            first = b;
+        else
+            m_buses[b]->close();
+    }
+    const QString why = QStringLiteral("no result within %1 ms: the control cycle stalled").arg(m_phaseDeadlineMs);
+    if (first < 0)
+        qCCritical(lcMotion).noquote() << "every bus reported, but the cycle did not end:" << why;
+    else
+        qCCritical(lcMotion).noquote() << m_config.buses.value(first).name << why;
+    onBusLost(first >= 0 ? first : 0, why);
 }
 
 } // namespace deltapick::control

@@ -130,6 +130,9 @@ private:
     void startCycle();
     void onBatchFinished(int bus, quint64 token, const drivebus::TransactionResults &results);
     void onBusLost(int bus, const QString &reason);
+    /// Starts the deadline of the phase whose batches were just submitted.
+    void armPhaseDeadline();
+    void onPhaseDeadline();
     void processReads();
     void computeCommands(double period);
     void startWrites();
@@ -163,6 +166,8 @@ private:
     std::int64_t m_startNs = 0; ///< steady clock at construction [ns]
     QTimer m_cycleTimer;
     QTimer m_reconnectTimer;
+    QTimer m_phaseDeadline;
+    int m_phaseDeadlineMs = 0; ///< the armed deadline, for the message
 
     kinematics::JointVector m_q = kinematics::JointVector::Zero();
     kinematics::JointVector m_qPrev = kinematics::JointVector::Zero();

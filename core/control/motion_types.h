@@ -42,6 +42,11 @@ struct MotionConfig
     double stopDuration = 0.25;        ///< path-preserving stop: time to bring the path speed to 0 [s]
     double minCyclePeriod = 0.0;       ///< wait at least this long between cycle starts [s]; 0 = bus-synchronous
     double jogTimeout = 0.25;          ///< hold-to-jog: a jog command not refreshed for this long stops [s]
+    /// A phase of the cycle (reads, writes, a device-control step) whose batches have not all reported
+    /// after this long per transaction (+ 100 ms) faults the controller as stalled [ms]. 0: the
+    /// bus's own bound, a timeout and the wait for a late reply for every transaction (DriveBus), so it
+    /// fires only when a bus broke its promise to end every transaction.
+    int phaseDeadlinePerTransactionMs = 0;
 
     [[nodiscard]] JointLimiterConfig limiterConfig() const;
 };

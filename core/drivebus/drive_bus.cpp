@@ -49,7 +49,10 @@ QSerialPort::Parity parityOf(char p)
 DriveBus::DriveBus(const DriveBusConfig &config, QObject *parent)
     : QObject(parent)
     , m_config(config)
+    , m_guard(new QTimer(this))
 {
+    m_guard->setSingleShot(true);
+    connect(m_guard, &QTimer::timeout, this, &DriveBus::onGuardExpired);
 }
 
 DriveBus::~DriveBus()
@@ -128,6 +131,8 @@ void DriveBus::close()
     m_wasConnected = false;
     m_pending = 0;
     m_batch.clear();
+    m_inFlight = 0;
+    m_guard->stop();
     destroyClient();
 }
 
@@ -195,26 +200,31 @@ void DriveBus::sendNext(quint64 generation)
         sendNext(generation);
         return;
     }
+    const quint64 transaction = ++m_lastTransaction;
+    m_inFlight = transaction;
+    m_inFlightIndex = index;
+    m_guard->start(transactionGuardMs());
     if (reply->isFinished()) { // broadcast
-        handleReply(reply, index, generation);
+        handleReply(reply, index, generation, transaction);
         return;
     }
-    connect(reply, &QModbusReply::finished, this, [this, reply, index, generation] { handleReply(reply, index, generation); });
+    connect(reply, &QModbusReply::finished, this, [this, reply, index, generation, transaction] { handleReply(reply, index, generation, transaction); });
     if (m_config.transport == BusTransport::RtuSerial) {
         // Qt discards an answer that fails its CRC and waits out the whole timeout for another one
         // that never comes: a cycle without commands to the drives in the middle of a move. The answer
         // has arrived, so no late reply can follow; end the transaction now (outside Qt's handler).
-        connect(reply, &QModbusReply::intermediateErrorOccurred, this, [this, index, generation](QModbusDevice::IntermediateError e) {
+        connect(reply, &QModbusReply::intermediateErrorOccurred, this, [this, index, generation, transaction](QModbusDevice::IntermediateError e) {
             if (e == QModbusDevice::ResponseCrcError)
-                QMetaObject::invokeMethod(this, [this, index, generation] { endCorrupted(index, generation); }, Qt::QueuedConnection);
+                QMetaObject::invokeMethod(this, [this, index, generation, transaction] { endCorrupted(index, generation, transaction); }, Qt::QueuedConnection);
         });
     }
 }
 
-void DriveBus::endCorrupted(int index, quint64 generation)
+void DriveBus::endCorrupted(int index, quint64 generation, quint64 transaction)
 {
-    if (generation != m_generation || !m_client)
-        return; // finished or replaced meanwhile
+    if (generation != m_generation || transaction != m_inFlight || !m_client)
+        return; // ended or replaced meanwhile
+    m_guard->stop(); // Qt has seen the answer; what follows is this bus's own timer
     TransactionResult r = m_results.value(index);
     r.replyTimeNs = nowNs();
     r.crcErrors += 1;
@@ -224,32 +234,24 @@ void DriveBus::endCorrupted(int index, quint64 generation)
     // of the batch after a guard of a few character times: the tail of a frame whose length byte was
     // damaged may still be on the wire.
     destroyClient();
-    if (!createClient()) {
-        qCWarning(lcDriveBus).noquote() << m_lastError;
-        m_pending = 0;
-        m_batch.clear();
-        emit connectionLost(m_lastError);
+    if (!replaceClient())
         return;
-    }
-    const quint64 token = m_generation;
-    QTimer::singleShot(2, this, [this, index, r, token] {
-        if (token != m_generation || !m_client)
-            return;
+    QTimer::singleShot(2, this, [this, index, r, transaction] {
+        if (transaction != m_inFlight || !m_client)
+            return; // ended by the guard, or closed
         if (auto *port = m_client->findChild<QSerialPort *>())
             port->clear(QSerialPort::Input);
-        const bool more = m_pending > 1;
-        finishOne(index, r);
-        if (more)
-            sendNext(m_generation);
+        complete(transaction, index, r);
     });
 }
 
-void DriveBus::handleReply(QModbusReply *reply, int index, quint64 generation)
+void DriveBus::handleReply(QModbusReply *reply, int index, quint64 generation, quint64 transaction)
 {
-    if (generation != m_generation) {
-        reply->deleteLater();
+    if (generation != m_generation || transaction != m_inFlight) {
+        reply->deleteLater(); // a replaced client's, or a transaction already ended another way
         return;
     }
+    m_guard->stop(); // Qt has reported; what follows is this bus's own timer
     TransactionResult r = m_results.value(index);
     r.replyTimeNs = nowNs();
     for (const auto e : reply->intermediateErrors()) {
@@ -300,30 +302,64 @@ void DriveBus::handleReply(QModbusReply *reply, int index, quint64 generation)
         // once (it buffers what it reads), wait one more timeout for the reply to land, then open a
         // fresh client and flush the port's input before anything else is sent.
         destroyClient();
-        const quint64 token = m_generation;
-        QTimer::singleShot(m_config.timeoutMs, this, [this, index, r, token] {
-            if (token != m_generation)
-                return; // closed meanwhile
-            if (!createClient()) {
-                qCWarning(lcDriveBus).noquote() << m_lastError;
-                m_pending = 0;
-                m_batch.clear();
-                emit connectionLost(m_lastError);
-                return;
-            }
-            if (auto *port = m_client->findChild<QSerialPort *>())
-                port->clear(QSerialPort::Input);
-            const bool more = m_pending > 1;
-            finishOne(index, r);
-            if (more)
-                sendNext(m_generation);
+        QTimer::singleShot(m_config.timeoutMs, this, [this, index, r, transaction] {
+            if (transaction == m_inFlight && replaceClient()) // else closed, or ended by the guard
+                complete(transaction, index, r);
         });
         return;
     }
+    complete(transaction, index, r);
+}
+
+void DriveBus::complete(quint64 transaction, int index, TransactionResult result)
+{
+    if (transaction != m_inFlight)
+        return;
+    m_inFlight = 0;
+    m_inFlightIndex = -1;
+    m_guard->stop();
     const bool more = m_pending > 1; // else finishOne() ends the batch (and a new one may start in it)
-    finishOne(index, r);
+    finishOne(index, std::move(result));
     if (more)
         sendNext(m_generation);
+}
+
+void DriveBus::onGuardExpired()
+{
+    if (m_inFlight == 0)
+        return;
+    // Qt has not reported the request at all. Its response timer starts only once the request is
+    // written, so most likely the port does not send; either way the bus cannot be trusted with the
+    // next request. That is a broken port, as an unplugged one is.
+    const QString why = QStringLiteral("no result for a request within %1 ms: the port does not send (adapter or its driver hung) "
+                                       "or the Modbus client lost the request")
+                            .arg(transactionGuardMs());
+    m_lastError = QStringLiteral("%1: %2").arg(m_config.name, why);
+    qCWarning(lcDriveBus).noquote() << m_lastError;
+    m_inFlight = 0;
+    m_inFlightIndex = -1;
+    m_pending = 0;
+    m_batch.clear();
+    destroyClient();
+    emit connectionLost(why);
+}
+
+bool DriveBus::replaceClient()
+{
+    if (m_client)
+        return true;
+    if (!createClient()) {
+        qCWarning(lcDriveBus).noquote() << m_lastError;
+        m_pending = 0;
+        m_batch.clear();
+        m_inFlight = 0;
+        m_guard->stop();
+        emit connectionLost(m_lastError);
+        return false;
+    }
+    if (auto *port = m_client->findChild<QSerialPort *>())
+        port->clear(QSerialPort::Input);
+    return true;
 }
 
 void DriveBus::finishOne(int index, TransactionResult result)
@@ -333,6 +369,11 @@ void DriveBus::finishOne(int index, TransactionResult result)
     m_results[index] = std::move(result);
     if (--m_pending == 0)
         emit batchFinished(m_token, m_results);
+}
+
+int DriveBus::transactionGuardMs() const
+{
+    return m_config.timeoutMs * (m_config.retries + 2) + 100;
 }
 
 int DriveBus::serialDescriptor() const

@@ -13,12 +13,22 @@
 /// one at a time, and after a timeout the RTU client is replaced by a fresh one on the same port
 /// before the next request: whatever the old one had buffered is gone with it
 /// (tests/integration/test_drive_bus_late_replies.cpp).
+///
+/// Every transaction ends. Each one has a sequence number that every way of ending it (Qt's reply,
+/// the CRC shortcut, the wait after a timeout) must present, so a notice that comes late cannot end
+/// another one. And a guard timer watches Qt: it starts its response timer only once the request has
+/// been written, so on a port whose writes stall (an adapter or driver that hangs) the request would
+/// never end and the controller would wait for the batch forever. When Qt has not reported a
+/// request after transactionGuardMs(), the bus drops the batch and reports connectionLost(), as for an
+/// unplugged port (tests/integration/test_drive_bus_stalls.cpp).
 
 #include "core/drivebus/bus_config.h"
 #include "core/drivebus/transaction.h"
 
 #include <QObject>
 #include <QPointer>
+
+class QTimer;
 
 class QModbusClient;
 class QModbusReply;
@@ -50,6 +60,11 @@ public:
     /// Returns false (and does nothing) while another batch is in flight or the bus is closed.
     bool submit(const TransactionBatch &batch, quint64 token);
     [[nodiscard]] bool busy() const { return m_pending > 0; }
+    /// How long Qt may take to report a request [ms]: its timeout for every try and a margin. Past it
+    /// the port is taken for broken (connectionLost).
+    [[nodiscard]] int transactionGuardMs() const;
+    /// Transactions in the batch in flight (0 when idle).
+    [[nodiscard]] int batchSize() const { return m_pending > 0 ? int(m_batch.size()) : 0; }
 
 signals:
     void connected();
@@ -68,8 +83,13 @@ private:
     void destroyClient();
     /// Sends request m_next of the batch.
     void sendNext(quint64 generation);
-    void endCorrupted(int index, quint64 generation);
-    void handleReply(QModbusReply *reply, int index, quint64 generation);
+    void endCorrupted(int index, quint64 generation, quint64 transaction);
+    void handleReply(QModbusReply *reply, int index, quint64 generation, quint64 transaction);
+    /// Ends the transaction in flight if it is still `transaction`, then sends the next request.
+    void complete(quint64 transaction, int index, TransactionResult result);
+    void onGuardExpired();
+    /// A fresh client with an empty input buffer; false (and connectionLost) when the port is gone.
+    bool replaceClient();
     void finishOne(int index, TransactionResult result);
 
     DriveBusConfig m_config;
@@ -82,6 +102,10 @@ private:
     quint64 m_generation = 0; ///< bumped when a client goes: replies of an older client are ignored
     TransactionBatch m_batch;  ///< the batch being sent, one request at a time
     int m_next = 0;            ///< index of the next request to send
+    quint64 m_lastTransaction = 0; ///< sequence number of the last request sent
+    quint64 m_inFlight = 0;        ///< sequence number of the transaction not yet ended (0: none)
+    int m_inFlightIndex = -1;
+    QTimer *m_guard = nullptr;
 };
 
 } // namespace deltapick::drivebus

@@ -237,6 +237,70 @@ private slots:
         QVERIFY(f.waitFor(MotionState::Enabled, 3000));
     }
 
+    void hungAdapter_midMove_faultsWithinTheGuardTime()
+    {
+        // The bus adapter stops passing writes (no error, nothing on the wire). Before the drive bus had
+        // a guard, the request never ended and the control loop waited for it forever while the
+        // drives kept their last speed command.
+        RigFixture f;
+        QVERIFY2(f.ok, qPrintable(f.error));
+        QVERIFY(f.bringUp());
+        const kinematics::Pose a = f.rig->initialPose();
+        QSignalSpy faults(f.controller, &control::MotionController::faultRaised);
+        auto traj = f.line(a, kinematics::Pose{a.x + 0.15, a.y, a.z, 0}, 1.5);
+        f.thread->invoke([traj](control::MotionController &c) { c.runTrajectory(traj); });
+        QVERIFY(f.waitFor(MotionState::Moving, 1000));
+        QTest::qWait(300);
+        QElapsedTimer clock;
+        clock.start();
+        f.rig->setBusAdapterHung(0, true);
+        QVERIFY2(QTest::qWaitFor([&] { return !faults.isEmpty(); }, 3000), "no fault while the adapter hung");
+        const qint64 toFault = clock.elapsed();
+        const QString msg = faults.first().at(0).toString();
+        qInfo("fault %lld ms after the adapter hung: %s", static_cast<long long>(toFault), qPrintable(msg));
+        QVERIFY2(msg.contains(QLatin1String("hung")), qPrintable(msg));
+        QVERIFY(toFault < 600); // one guard time and the cycle around it
+        QVERIFY(f.waitFor(MotionState::Disconnected, 1000));
+        // The adapter recovers: the controller reconnects by itself. The drives kept their last speed
+        // while nobody could reach them (no Modbus watchdog: the hardware e-stop chain's case), so the
+        // controller asks for a new reference; after it they can be enabled without a restart.
+        f.rig->setBusAdapterHung(0, false);
+        QVERIFY(f.waitFor(MotionState::Connected, 5000));
+        QTest::qWait(300); // the rig's robot settles against its limits
+        const kinematics::Pose now = f.rig->groundTruth().mechanism.pose;
+        f.thread->invoke([now](control::MotionController &c) {
+            c.referenceAt(now);
+            c.enableDrives();
+        });
+        QVERIFY(f.waitFor(MotionState::Enabled, 3000));
+    }
+
+    void lostBatchResult_faultsAtThePhaseDeadline()
+    {
+        // A deadline shorter than the bus's guard stands for a bus that never reports its batch: the
+        // controller must not wait for it. Before the deadline existed it waited forever.
+        control::MotionConfig motion;
+        motion.phaseDeadlinePerTransactionMs = 10; // 4 cyclic reads: 140 ms, under the bus's 160 ms guard
+        RigFixture f({}, motion);
+        QVERIFY2(f.ok, qPrintable(f.error));
+        QVERIFY(f.bringUp());
+        QSignalSpy faults(f.controller, &control::MotionController::faultRaised);
+        QElapsedTimer clock;
+        clock.start();
+        f.rig->setBusAdapterHung(0, true);
+        QVERIFY2(QTest::qWaitFor([&] { return !faults.isEmpty(); }, 2000), "no fault while a batch did not report");
+        const qint64 toFault = clock.elapsed();
+        const QString msg = faults.first().at(0).toString();
+        qInfo("fault %lld ms after the adapter hung: %s", static_cast<long long>(toFault), qPrintable(msg));
+        QVERIFY2(msg.contains(QLatin1String("stalled")), qPrintable(msg));
+        QVERIFY(toFault < 600);
+        QVERIFY(f.waitFor(MotionState::Disconnected, 1000));
+        f.rig->setBusAdapterHung(0, false);
+        QVERIFY(f.waitFor(MotionState::Connected, 5000)); // the reconnect timer opens the bus again
+        f.thread->invoke([](control::MotionController &c) { c.enableDrives(); });
+        QVERIFY(f.waitFor(MotionState::Enabled, 3000));
+    }
+
     void blockedGuiThread_doesNotStopTheControlLoop()
     {
         RigFixture f;

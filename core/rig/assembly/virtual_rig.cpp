@@ -363,6 +363,12 @@ void VirtualRig::reopenBus(int bus)
         m_buses[std::size_t(bus)]->reopen();
 }
 
+void VirtualRig::setBusAdapterHung(int bus, bool hung)
+{
+    if (bus >= 0 && bus < int(m_buses.size()))
+        m_buses[std::size_t(bus)]->setAdapterHung(hung);
+}
+
 void VirtualRig::setConveyorStall(bool stalled)
 {
     withCell([stalled](CellWorld &c) { c.setConveyorStall(stalled); });

@@ -131,6 +131,9 @@ public:
     /// Closes the bus's pseudo-terminal (the adapter is gone) / opens a new one (same symlink).
     void hangUpBus(int bus);
     void reopenBus(int bus);
+    /// The bus's adapter hangs (true) or recovers (false): writes stall without an error (see
+    /// RtuBusServer::setAdapterHung).
+    void setBusAdapterHung(int bus, bool hung);
     void setConveyorStall(bool stalled);
     /// The suction's air supply fails (true) or returns (false): picks no longer build vacuum.
     void setVacuumSupplyLost(bool lost);

@@ -98,4 +98,9 @@ void PseudoTerminal::reopen()
     open();
 }
 
+bool PseudoTerminal::setClientOutputSuspended(bool suspended)
+{
+    return m_slaveKeepAlive >= 0 && tcflow(m_slaveKeepAlive, suspended ? TCOOFF : TCOON) == 0;
+}
+
 } // namespace deltapick::rig

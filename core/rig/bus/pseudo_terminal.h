@@ -34,6 +34,10 @@ public:
     void close();
     /// A new pair (a new /dev/pts number); the symlink, if any, is pointed at it.
     void reopen();
+    /// Suspends (true) or resumes (false) the slave side's output, as tcflow(TCOOFF / TCOON) does:
+    /// the client's writes stall with nothing on the wire and no error, like a USB adapter whose
+    /// driver hangs. Survives the client closing and reopening the port. False when closed.
+    bool setClientOutputSuspended(bool suspended);
 
 private:
     void open();

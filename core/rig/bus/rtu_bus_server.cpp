@@ -109,6 +109,11 @@ void RtuBusServer::reopen()
     start();
 }
 
+void RtuBusServer::setAdapterHung(bool hung)
+{
+    m_pty.setClientOutputSuspended(hung);
+}
+
 void RtuBusServer::setFaults(const BusFaults &faults)
 {
     const std::lock_guard lock(m_mutex);

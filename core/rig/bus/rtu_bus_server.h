@@ -77,6 +77,9 @@ public:
     void hangUp();
     /// A new pseudo-terminal (new devicePath(); the symlink follows) and serving again.
     void reopen();
+    /// The adapter hangs (true): the client's writes stall without an error, nothing reaches the bus;
+    /// false lets them through again. Not while another thread calls hangUp() / reopen().
+    void setAdapterHung(bool hung);
 
     struct Statistics
     {

@@ -1,0 +1,161 @@
+// A drive bus must finish every transaction it starts, whatever the port and Qt's client do: the
+// controller waits for the whole batch, and a batch that never ends stops the control loop while the
+// drives keep their last speed command (the one-hour ASan soak drifted 232 mm that way).
+//
+// 1. A damaged answer ends its own transaction and nothing else, also when the request's timeout
+//    expires while the event loop is held up after reading it, and the next batch, submitted at once
+//    from batchFinished as the controller does, completes with the right answers. (This was the
+//    suspected path of the soak's stall; with Qt 6.4's dispatcher the queued CRC handling still runs
+//    before the timeout, so this test passed before the sequence numbers too: it guards the path.)
+// 2. An adapter that hangs (writes stall without an error) starts no Qt timer at all, and nothing
+//    ended the request: the bus's guard must report the port as lost. Failed before (no end).
+#include "core/control/drive_commands.h"
+#include "core/drivebus/drive_bus.h"
+#include "core/rig/assembly/virtual_rig.h"
+
+#include <QElapsedTimer>
+#include <QSerialPort>
+#include <QSignalSpy>
+#include <QStandardPaths>
+#include <QTest>
+#include <QThread>
+#include <QTimer>
+
+using namespace deltapick;
+
+namespace {
+
+drivebus::TransactionResults resultsOf(const QSignalSpy &spy, quint64 token)
+{
+    for (const auto &args : spy) {
+        if (args.at(0).value<quint64>() == token)
+            return args.at(1).value<drivebus::TransactionResults>();
+    }
+    return {};
+}
+
+bool finishedWith(const QSignalSpy &spy, quint64 token)
+{
+    for (const auto &args : spy) {
+        if (args.at(0).value<quint64>() == token)
+            return true;
+    }
+    return false;
+}
+
+} // namespace
+
+class TestDriveBusStalls : public QObject
+{
+    Q_OBJECT
+
+private slots:
+    void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
+
+    void damagedAnswerReadInAPausedLoop_endsOnlyItsOwnTransaction()
+    {
+        rig::VirtualRigConfig rc;
+        rc.withCell = false;
+        rig::VirtualRig rig(rc);
+        std::string why;
+        QVERIFY2(rig.start(&why), why.c_str());
+        const drivebus::DriveBusConfig config = rig.driveBusConfigs(30).first();
+        drivebus::DriveBus bus(config);
+        QVERIFY2(bus.open(), qPrintable(bus.lastError()));
+        QSignalSpy finished(&bus, &drivebus::DriveBus::batchFinished);
+        const drivebus::TransactionBatch status = control::statusBatch(config);
+        QVERIFY(status.size() >= 2);
+        QVERIFY(bus.submit(status, 1));
+        QVERIFY(QTest::qWaitFor([&] { return finishedWith(finished, 1); }, 3000));
+
+        // A two-request batch whose second answer is damaged, and the event loop paused just after it
+        // has read that answer (the bus has queued its CRC handling) until the request's timeout has
+        // expired. Qt's timer comes first in the next pass: the timeout ends the transaction and the
+        // batch, the next batch goes on the wire, and only then does the queued CRC handling run.
+        auto *port = bus.findChild<QSerialPort *>();
+        QVERIFY(port);
+        int written = 0;
+        bool pauseAfterRead = false;
+        connect(port, &QSerialPort::bytesWritten, this, [&] {
+            if (++written != 1)
+                return;
+            rig.setCrcCorruption(1.0); // the first answer is in; the second will be damaged
+            pauseAfterRead = true;
+        });
+        connect(port, &QSerialPort::readyRead, this, [&] { // after Qt's own handler
+            if (std::exchange(pauseAfterRead, false))
+                QThread::msleep(static_cast<unsigned long>(config.timeoutMs) + 20);
+        });
+        connect(&bus, &drivebus::DriveBus::batchFinished, this, [&](quint64 token) {
+            if (token != 2)
+                return;
+            rig.setCrcCorruption(0.0);
+            QVERIFY(bus.submit(status, 3)); // at once, as the controller starts its next phase
+        });
+        QVERIFY(bus.submit({status[0], status[1]}, 2));
+        QVERIFY(QTest::qWaitFor([&] { return finishedWith(finished, 2); }, 3000));
+        const auto first = resultsOf(finished, 2);
+        QCOMPARE(first.size(), 2);
+        QVERIFY(first[0].ok());
+        QVERIFY(!first[1].ok());
+        QVERIFY(first[1].crcErrors >= 1);
+
+        QVERIFY2(QTest::qWaitFor([&] { return finishedWith(finished, 3); }, 3000), "the batch after the damaged answer never finished");
+        const auto next = resultsOf(finished, 3);
+        QCOMPARE(next.size(), status.size());
+        for (int i = 0; i < int(next.size()); ++i) {
+            QVERIFY2(next[i].ok(), qPrintable(QStringLiteral("transaction %1: %2").arg(i).arg(next[i].message)));
+            QCOMPARE(next[i].unit.startAddress(), status[i].unit.startAddress());
+        }
+        // and the bus goes on working
+        QVERIFY(bus.submit(status, 4));
+        QVERIFY(QTest::qWaitFor([&] { return finishedWith(finished, 4); }, 3000));
+        QCOMPARE(int(std::count_if(finished.begin(), finished.end(), [](const auto &a) { return a.at(0).template value<quint64>() == 3; })), 1);
+        rig.stop();
+    }
+
+    void hungAdapter_isReportedAsALostPortWithinTheGuardTime()
+    {
+        rig::VirtualRigConfig rc;
+        rc.withCell = false;
+        rig::VirtualRig rig(rc);
+        std::string why;
+        QVERIFY2(rig.start(&why), why.c_str());
+        const drivebus::DriveBusConfig config = rig.driveBusConfigs(30).first();
+        drivebus::DriveBus bus(config);
+        QVERIFY2(bus.open(), qPrintable(bus.lastError()));
+        QSignalSpy finished(&bus, &drivebus::DriveBus::batchFinished);
+        QSignalSpy lost(&bus, &drivebus::DriveBus::connectionLost);
+        const drivebus::TransactionBatch status = control::statusBatch(config);
+
+        rig.setBusAdapterHung(0, true);
+        QElapsedTimer clock;
+        clock.start();
+        QVERIFY(bus.submit(status, 1));
+        QVERIFY2(QTest::qWaitFor([&] { return !lost.isEmpty(); }, bus.transactionGuardMs() + 500), "a hung adapter was not reported");
+        const qint64 took = clock.elapsed();
+        const QString message = lost.first().at(0).toString();
+        qInfo("hung adapter reported after %lld ms (guard %d ms): %s", static_cast<long long>(took), bus.transactionGuardMs(), qPrintable(message));
+        QVERIFY2(message.contains(QLatin1String("hung")), qPrintable(message));
+        QVERIFY(took >= qint64(bus.transactionGuardMs()));
+        QVERIFY(!bus.isOpen());
+        QVERIFY(!bus.busy());
+        QVERIFY(finished.isEmpty()); // the batch is dropped, as on an unplugged port
+
+        // The adapter recovers: the port opens again and works.
+        rig.setBusAdapterHung(0, false);
+        QVERIFY2(bus.open(), qPrintable(bus.lastError()));
+        QVERIFY(bus.submit(status, 2));
+        QVERIFY(QTest::qWaitFor([&] { return finishedWith(finished, 2); }, 3000));
+        const auto after = resultsOf(finished, 2);
+        int ok = 0;
+        for (const auto &r : after)
+            ok += r.ok() ? 1 : 0;
+        QVERIFY2(ok == int(after.size()), qPrintable(QStringLiteral("%1 of %2 answered").arg(ok).arg(after.size())));
+        QCOMPARE(lost.size(), 1);
+        rig.stop();
+    }
+};
+
+QTEST_GUILESS_MAIN(TestDriveBusStalls)
+#include "test_drive_bus_stalls.moc"
