@@ -49,6 +49,9 @@ CellController::CellController(CellConfig config, CellDevices devices, const kin
     qRegisterMetaType<PickCommand>();
     m_tick.setInterval(10);
     connect(&m_tick, &QTimer::timeout, this, &CellController::tick);
+    m_planPool.setMaxThreadCount(1);
+    m_planPool.setExpiryTimeout(-1); // one thread for the cell's life, not one per idle spell
+    m_planPool.setObjectName(QStringLiteral("pick planner"));
     if (m_dev.motion && m_dev.motion->controller()) {
         auto *c = m_dev.motion->controller();
         connect(c, &control::MotionController::stateChanged, this, &CellController::onMotionState, Qt::QueuedConnection);
@@ -102,6 +105,7 @@ CellController::CellController(CellConfig config, CellDevices devices, const kin
 CellController::~CellController()
 {
     m_tick.stop();
+    m_planPool.waitForDone(); // a plan in flight posts its result to this object
     if (m_dev.io && m_dev.io->isConnected()) {
         m_dev.io->setValve(false);
         m_dev.io->setConveyorSetpoint(0.0);

@@ -32,6 +32,7 @@
 
 #include <QHash>
 #include <QObject>
+#include <QThreadPool>
 #include <QTimer>
 
 #include <map>
@@ -171,7 +172,12 @@ private:
     void leaveManual();
     void schedule();
     [[nodiscard]] double planLead() const; ///< [s] now to the start of the next pick: planLead or the planning time
-    bool commandPick(int trackId, double now);
+    /// Starts planning a pick of `trackId` on the planning thread; false when the part cannot be
+    /// predicted (then the next one is tried).
+    bool planPick(int trackId, double now);
+    /// The plan is back: command it if it is still wanted and in time.
+    void onPlanned(int trackId, double now, double startAt, const PickRequest &request, const PickPlan &plan, double planned,
+                   std::uint64_t generation);
     void finishPick(bool motionCompleted, const QString &why);
     void decide(const vision::Track &track, bool picked, const QString &reason, double cycleTime, double latency,
                 const QString &bin, bool bySwitch);
@@ -209,7 +215,7 @@ private:
     std::uint64_t m_pickGeneration = 0; ///< invalidates the valve timers of an aborted pick
     QHash<int, QString> m_skipped;      ///< tracks left alone, and why
     double m_nextPlanAt = 0.0;          ///< earliest time a NotYet part is worth planning again
-    bool m_waitingForUpstream = false;  ///< the last plan said "not yet"
+    bool m_planning = false;            ///< a plan is being made on m_planPool
     double m_planCost = 0.0;            ///< [s] recent worst planning time (decays); widens the plan lead
     double m_lastVision = 0.0;          ///< [s] newest result's arrival
     double m_lastExposure = 0.0;        ///< [s] newest result's mid-exposure
@@ -227,6 +233,7 @@ private:
     QString m_cameraProblem;
     std::shared_ptr<const motion::Trajectory> m_currentTrajectory;
     double m_currentTrajectoryStart = 0.0;
+    QThreadPool m_planPool;             ///< one planning thread; destroyed first (members in reverse)
 };
 
 } // namespace deltapick::cell

@@ -67,7 +67,7 @@ double CellController::planLead() const
 
 void CellController::schedule()
 {
-    if (m_active || m_motion != Motion::None || m_motionState != control::MotionState::Enabled)
+    if (m_planning || m_active || m_motion != Motion::None || m_motionState != control::MotionState::Enabled)
         return;
     const double now = vision::steadyNow();
     if (now < m_nextPlanAt)
@@ -77,22 +77,18 @@ void CellController::schedule()
     // anyway (a slow PC), when waiting would only cost time.
     if (m_lastExposure > 0.0 && now - m_lastExposure > m_config.maxFrameAge && m_lastFrameLatency <= m_config.maxFrameAge)
         return;
-    double earliest = now + 0.25;
+    const double earliest = now + 0.25;
     for (int id : m_tracker.available()) {
         if (m_skipped.contains(id))
             continue;
-        m_waitingForUpstream = false;
-        if (commandPick(id, now))
-            return;
-        // Parts further upstream reach the window later still; a fault ends the search.
-        if (m_waitingForUpstream || m_state != CellState::Running)
-            return;
+        if (planPick(id, now))
+            return; // onPlanned() goes on from here
     }
     // Nothing to pick now: look again at the next vision result or when a waiting part is due.
     m_nextPlanAt = std::min(earliest, m_nextPlanAt > now ? m_nextPlanAt : earliest);
 }
 
-bool CellController::commandPick(int trackId, double now)
+bool CellController::planPick(int trackId, double now)
 {
     // The pick starts planLead after now, or later where planning itself takes longer on this PC (a
     // loaded or slow machine, a sanitizer build): a trajectory that reaches the motion thread after its
@@ -115,15 +111,42 @@ bool CellController::commandPick(int trackId, double now)
     const double partAngle = std::atan2(axis.y(), axis.x());
     request.pickPhi = oriented ? PickPlanner::pickAngleFor(partAngle, bin.place.phi) : bin.place.phi;
     request.place = bin.place;
-    const PickPlan plan = m_planner.plan(request);
-    const double planned = vision::steadyNow();
+    // Planning takes 5-60 ms here and 150-250 ms in a sanitizer build: on this thread it would hold
+    // up the valve's timers of the pick before (a late valve picks nothing) and everything else the
+    // cell does. It runs on the planning thread; onPlanned() takes the result back here.
+    m_planning = true;
+    const std::uint64_t generation = m_pickGeneration;
+    m_planPool.start([this, trackId, now, startAt, request, generation] {
+        PickPlan plan = m_planner.plan(request);
+        const double planned = vision::steadyNow();
+        QMetaObject::invokeMethod(this, [this, trackId, now, startAt, request, generation, planned, plan = std::move(plan)] {
+            onPlanned(trackId, now, startAt, request, plan, planned, generation);
+        }, Qt::QueuedConnection);
+    });
+    return true;
+}
+
+void CellController::onPlanned(int trackId, double now, double startAt, const PickRequest &request, const PickPlan &plan,
+                               double planned, std::uint64_t generation)
+{
+    m_planning = false;
     m_planCost = std::max(planned - now, 0.98 * m_planCost);
-    if (plan.verdict == PlanVerdict::Ok && planned > startAt - kPlanMargin) {
-        qCDebug(lcCell, "part %d: the plan took %.0f ms, past its start; planning again with a lead of %.0f ms", trackId,
-                (planned - now) * 1e3, planLead() * 1e3);
-        m_nextPlanAt = planned;
-        m_waitingForUpstream = true; // look again at the next tick, from this part on
-        return false;
+    // Meanwhile the cell may have faulted, paused or stopped, or the part may be gone: the plan is void.
+    const auto track = m_tracker.track(trackId);
+    const bool stillWanted = generation == m_pickGeneration && m_state == CellState::Running && !m_active && m_motion == Motion::None
+                             && m_motionState == control::MotionState::Enabled && track && track->state == vision::TrackState::Confirmed;
+    if (!stillWanted) {
+        if (m_state == CellState::Running)
+            schedule();
+        return;
+    }
+    const double arrived = vision::steadyNow(); // the result's way back here counts too
+    if (plan.verdict == PlanVerdict::Ok && arrived > startAt - kPlanMargin) {
+        qCDebug(lcCell, "part %d: the plan took %.0f ms (%.0f ms to arrive), past its start; planning again with a lead of %.0f ms", trackId,
+                (planned - now) * 1e3, (arrived - now) * 1e3, planLead() * 1e3);
+        m_planCost = std::max(arrived - now, m_planCost);
+        m_nextPlanAt = arrived; // at the next tick, from this part on
+        return;
     }
     if (plan.verdict != PlanVerdict::NotYet)
         qCDebug(lcCell, "part %d (class %d, %d hits, last seen %.2f s ago) at (%.3f, %.3f, %.3f) m: %s %s", trackId, track->classIndex,
@@ -133,24 +156,28 @@ bool CellController::commandPick(int trackId, double now)
     case PlanVerdict::Ok:
         break;
     case PlanVerdict::NotYet:
+        // Parts further upstream reach the window later still: wait for this one.
         m_nextPlanAt = now + std::clamp(plan.waitFor - 0.02, 0.0, 0.25);
-        m_waitingForUpstream = true;
-        return false;
+        return;
     case PlanVerdict::PastWindow:
         m_skipped.insert(trackId, QStringLiteral("window_passed"));
-        return false;
+        schedule();
+        return;
     case PlanVerdict::OutOfReach:
         m_skipped.insert(trackId, QStringLiteral("out_of_reach"));
-        return false;
+        schedule();
+        return;
     case PlanVerdict::Infeasible:
     case PlanVerdict::BadInput:
         m_skipped.insert(trackId, QStringLiteral("out_of_reach"));
         emit alarm(QStringLiteral("cell"), QStringLiteral("warning"),
                    QStringLiteral("part %1 left alone: %2").arg(trackId).arg(QString::fromStdString(plan.message)));
-        return false;
+        schedule();
+        return;
     }
     if (!m_tracker.claim(trackId))
-        return false;
+        return;
+    const Bin &bin = binFor(track->classIndex);
     const PickCycleTimes &times = plan.trajectory->times();
     ActivePick pick;
     pick.trackId = trackId;
@@ -173,18 +200,18 @@ bool CellController::commandPick(int trackId, double now)
     m_currentTrajectoryStart = startAt;
     m_dev.motion->invoke([trajectory, startAt](control::MotionController &c) { c.runTrajectory(trajectory, startAt); });
     // Valve timing on the steady clock, cancelled by a newer generation (fault, abort).
-    const std::uint64_t generation = ++m_pickGeneration;
-    const auto at = [now](double t) { return std::max(0, int(std::lround((t - now) * 1e3))); };
-    QTimer::singleShot(at(pick.touchdownAt - m_config.valveLead), Qt::PreciseTimer, this, [this, generation] {
-        if (generation == m_pickGeneration)
+    const std::uint64_t valveGeneration = ++m_pickGeneration;
+    const double at0 = vision::steadyNow();
+    const auto at = [at0](double t) { return std::max(0, int(std::lround((t - at0) * 1e3))); };
+    QTimer::singleShot(at(pick.touchdownAt - m_config.valveLead), Qt::PreciseTimer, this, [this, valveGeneration] {
+        if (valveGeneration == m_pickGeneration)
             setValve(true);
     });
-    QTimer::singleShot(at(pick.arrivalAt - m_config.releaseLead), Qt::PreciseTimer, this, [this, generation] {
-        if (generation == m_pickGeneration)
+    QTimer::singleShot(at(pick.arrivalAt - m_config.releaseLead), Qt::PreciseTimer, this, [this, valveGeneration] {
+        if (valveGeneration == m_pickGeneration)
             setValve(false);
     });
     emit pickCommanded({trackId, plan.touchPoint, pick.touchdownAt, now});
-    return true;
 }
 
 void CellController::onTrajectoryFinished(bool completed, const QString &message)

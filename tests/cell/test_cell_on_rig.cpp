@@ -93,7 +93,7 @@ private slots:
     /// loaded or slow PC; an ASan build on two cores took ~150 ms), every trajectory reached the motion
     /// thread after its start and was refused: the cell picked nothing. The final check sampled 1000 times
     /// finer makes planning that slow here; the lead now follows the measured planning time.
-    void slowPlanning_widensTheLead_insteadOfRefusingEveryPick()
+    void slowPlanning_widensTheLead_andDoesNotDelayTheValve()
     {
         QTemporaryDir dir;
         headless::HeadlessOptions o;
@@ -109,11 +109,12 @@ private slots:
         const int failed = misses.value(QStringLiteral("pick_failed")).toInt();
         qInfo("picked %llu, pick_failed %d, aborted %d", static_cast<unsigned long long>(r.picked), failed, aborted);
         QCOMPARE(r.doublePicks, std::uint64_t(0));
-        // The pick cycles ran (a refused one is "aborted"); whether the vacuum built depends on the valve
-        // timers, which a 200 ms plan on the same thread delays (docs/reliability.md, "Under ASan/UBSan").
+        // The pick cycles ran (a refused one is "aborted"), and the vacuum built on them: planning runs on
+        // its own thread, so a 200 ms plan no longer delays the valve's timers of the pick before it.
+        // (With planning on the cell's thread: 0 picked and 3 pick_failed in a row, which faulted the cell.)
         const QString summary = QString::fromUtf8(QJsonDocument(r.json).toJson(QJsonDocument::Compact));
-        QVERIFY2(int(r.picked) + failed >= 5, qPrintable(summary));
-        QVERIFY2(r.picked >= 3, qPrintable(summary));
+        QVERIFY2(r.picked >= 6, qPrintable(summary));
+        QVERIFY2(failed == 0, qPrintable(summary));
         QVERIFY2(aborted <= 1, qPrintable(summary));
     }
 };
