@@ -220,6 +220,7 @@ private:
     double m_lastVision = 0.0;          ///< [s] newest result's arrival
     double m_lastExposure = 0.0;        ///< [s] newest result's mid-exposure
     double m_lastFrameLatency = 0.0;    ///< [s] its mid-exposure → arrival here
+    double m_lastOversizeAlarm = 0.0;   ///< [s] the last "touching parts" notice (at most one in 10 s)
     int m_consecutiveFailures = 0;
     double m_phaseDeadline = 0.0;       ///< starting / recovering: give up after this
     int m_startStep = 0;

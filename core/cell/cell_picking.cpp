@@ -34,6 +34,12 @@ void CellController::onVision(const std::shared_ptr<const vision::VisionResult> 
     if (!(m_state == CellState::Running || m_state == CellState::Pausing || m_state == CellState::Paused
           || m_state == CellState::Starting || m_state == CellState::Stopping))
         return;
+    if (result->oversize > 0 && (m_lastOversizeAlarm == 0.0 || now - m_lastOversizeAlarm > 10.0)) {
+        m_lastOversizeAlarm = now;
+        emit alarm(QStringLiteral("vision"), QStringLiteral("info"),
+                   QStringLiteral("%1 blob(s) larger than one part of their colour: touching parts are not picked (space them on the belt)")
+                       .arg(result->oversize));
+    }
     m_lastExposure = result->exposureMid;
     m_lastFrameLatency = now - result->exposureMid;
     const vision::TrackerEvents events = m_tracker.update(result->conveyorCounts, result->exposureMid, result->observations);

@@ -78,6 +78,9 @@ QStringList validateParams(const DetectorParams &p)
             errors << QStringLiteral("%1.value = %2..%3: need 0 <= min <= max <= 255").arg(field).arg(r.valMin).arg(r.valMax);
         if (!(c.partHeight >= 0.0 && c.partHeight < 0.5))
             errors << QStringLiteral("%1.partHeight = %2 m: must be 0 .. 0.5 m").arg(field).arg(c.partHeight);
+        if (!(c.partLength >= 0.0 && c.partLength <= 1.0) || !(c.partWidth >= 0.0 && c.partWidth <= c.partLength))
+            errors << QStringLiteral("%1.partLength = %2 m, partWidth = %3 m: need 0 <= partWidth <= partLength <= 1 m (0 = not checked)")
+                          .arg(field).arg(c.partLength).arg(c.partWidth);
         for (std::size_t j = 0; j < i; ++j) {
             if (p.classes[j].name == c.name)
                 errors << QStringLiteral("%1.name: used twice").arg(field);
@@ -95,6 +98,8 @@ QStringList validateParams(const DetectorParams &p)
                       .arg(p.openSize).arg(p.closeSize);
     if (!(p.minArea >= 0.0) || !(p.maxArea > p.minArea))
         errors << QStringLiteral("minArea = %1, maxArea = %2 px²: need 0 <= minArea < maxArea").arg(p.minArea).arg(p.maxArea);
+    if (!(p.sizeTolerance >= 1.0 && p.sizeTolerance <= 3.0))
+        errors << QStringLiteral("sizeTolerance = %1: must be 1 .. 3").arg(p.sizeTolerance);
     if (!(p.minAspect >= 1.0) || !(p.maxAspect >= p.minAspect))
         errors << QStringLiteral("minAspect = %1, maxAspect = %2: need 1 <= minAspect <= maxAspect").arg(p.minAspect).arg(p.maxAspect);
     if (p.roi.width < 0 || p.roi.height < 0)

@@ -35,6 +35,11 @@ struct ColourClass
     HsvRange range;
     double partHeight = 0.0;           ///< [m] height of the top face above the belt (for the belt mapping)
     cv::Scalar overlayColour{0, 255, 0}; ///< BGR used to draw this class
+    /// [m] nominal top face: long and short side (a disc: its diameter, both). A blob whose rectangle on
+    /// the belt is larger than DetectorParams::sizeTolerance times this is not one part (two of a colour
+    /// touching) and is not located: its centroid lies between them. 0 = not checked.
+    double partLength = 0.0;
+    double partWidth = 0.0;
 };
 
 enum class KernelShape { Rect, Ellipse };
@@ -54,6 +59,9 @@ struct DetectorParams
     /// is two touching parts or a lighting change flooding the belt with a class colour.
     double minArea = 150.0;
     double maxArea = 50000.0;
+    /// A located blob may be this much larger than its class's partLength / partWidth (edge blur,
+    /// perspective of the sides); two parts touching are at least twice one side.
+    double sizeTolerance = 1.3;
     /// Long / short side of the minimum-area rectangle: rejects slivers (belt edges, reflections).
     double minAspect = 1.0;
     double maxAspect = 4.0;

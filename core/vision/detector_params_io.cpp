@@ -62,6 +62,8 @@ QByteArray paramsToJson(const DetectorParams &p)
             {QStringLiteral("saturation"), pair(c.range.satMin, c.range.satMax)},
             {QStringLiteral("value"), pair(c.range.valMin, c.range.valMax)},
             {QStringLiteral("partHeight"), c.partHeight},
+            {QStringLiteral("partLength"), c.partLength},
+            {QStringLiteral("partWidth"), c.partWidth},
             {QStringLiteral("overlayColour"),
              QJsonArray{int(c.overlayColour[0]), int(c.overlayColour[1]), int(c.overlayColour[2])}},
         });
@@ -79,6 +81,7 @@ QByteArray paramsToJson(const DetectorParams &p)
          p.kernelShape == KernelShape::Rect ? QStringLiteral("rect") : QStringLiteral("ellipse")},
         {QStringLiteral("minArea"), p.minArea},
         {QStringLiteral("maxArea"), p.maxArea},
+        {QStringLiteral("sizeTolerance"), p.sizeTolerance},
         {QStringLiteral("minAspect"), p.minAspect},
         {QStringLiteral("maxAspect"), p.maxAspect},
         {QStringLiteral("blackLevel"), p.blackLevel},
@@ -129,6 +132,7 @@ ParamsLoadResult paramsFromJson(const QByteArray &json)
     else
         errors << QStringLiteral("kernelShape = \"%1\": expected \"rect\" or \"ellipse\"").arg(shape);
     readNumber(o, "minArea", p.minArea, errors);
+    readNumber(o, "sizeTolerance", p.sizeTolerance, errors);
     readNumber(o, "maxArea", p.maxArea, errors);
     readNumber(o, "minAspect", p.minAspect, errors);
     readNumber(o, "maxAspect", p.maxAspect, errors);
@@ -149,6 +153,8 @@ ParamsLoadResult paramsFromJson(const QByteArray &json)
             readPair(c, "saturation", cls.range.satMin, cls.range.satMax, field, errors);
             readPair(c, "value", cls.range.valMin, cls.range.valMax, field, errors);
             readNumber(c, "partHeight", cls.partHeight, errors);
+            readNumber(c, "partLength", cls.partLength, errors);
+            readNumber(c, "partWidth", cls.partWidth, errors);
             const QJsonArray colour = c.value(QLatin1String("overlayColour")).toArray();
             if (colour.size() == 3)
                 cls.overlayColour = cv::Scalar(colour[0].toInt(), colour[1].toInt(), colour[2].toInt());

@@ -23,9 +23,11 @@ struct PartObservation
     std::size_t detection = 0; ///< index of the detection it came from
 };
 
+/// Detections of a class with a nominal size (ColourClass::partLength) whose rectangle on the belt is
+/// larger than it allows are left out and counted in `oversize` (two parts of one colour touching).
 [[nodiscard]] std::vector<PartObservation> locateParts(const BeltMapping &mapping,
                                                        const std::vector<Detection> &detections,
-                                                       const DetectorParams &params);
+                                                       const DetectorParams &params, std::size_t *oversize = nullptr);
 
 /// A belt-frame point [m] in the robot base frame [m], with the registration's transform.
 [[nodiscard]] Eigen::Vector3d beltToRobot(const Eigen::Isometry3d &robotFromBelt, const cv::Point2d &belt, double height);

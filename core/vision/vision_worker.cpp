@@ -83,7 +83,7 @@ void VisionWorker::run()
         result->status = detection.status;
         result->message = detection.message;
         if (detection.ok()) {
-            result->observations = locateParts(m_mapping, detection.detections, detector.params());
+            result->observations = locateParts(m_mapping, detection.detections, detector.params(), &result->oversize);
             const cv::Rect inner(kBorder, kBorder, frame->bgr.cols - 2 * kBorder, frame->bgr.rows - 2 * kBorder);
             std::erase_if(result->observations, [&](const PartObservation &o) {
                 const cv::Rect box = detection.detections[o.detection].boundingBox;
@@ -101,6 +101,7 @@ void VisionWorker::run()
             m_stats.superseded += skipped;
             if (result->status != FrameStatus::Ok)
                 ++m_stats.unusable;
+            m_stats.oversize += result->oversize;
             m_stats.meanProcessing += (result->processingTime - m_stats.meanProcessing) / double(m_stats.processed);
             m_stats.maxProcessing = std::max(m_stats.maxProcessing, result->processingTime);
         }

@@ -38,6 +38,7 @@ struct VisionResult
     QString message;              ///< why the frame was unusable (status != Ok)
     std::vector<Detection> detections;
     std::vector<PartObservation> observations; ///< located parts, without those cut by the image border
+    std::size_t oversize = 0;     ///< blobs larger than their class's part (touching parts), not located
     cv::Mat image;                ///< the frame, when the worker keeps images (for the operator's view)
 };
 
@@ -46,6 +47,7 @@ struct VisionStatistics
     std::uint64_t processed = 0;  ///< frames detected
     std::uint64_t superseded = 0; ///< frames replaced by a newer one before they were processed
     std::uint64_t unusable = 0;   ///< frames whose status was not Ok
+    std::uint64_t oversize = 0;   ///< blobs not located: larger than one part of their class
     double meanProcessing = 0.0;  ///< [s]
     double maxProcessing = 0.0;   ///< [s]
 };

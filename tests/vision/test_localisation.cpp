@@ -98,6 +98,61 @@ private slots:
         QVERIFY2(worstAngle < 2 * kDegree, qPrintable(QString::number(worstAngle / kDegree)));
         QVERIFY2(worstRobot < 1e-3, qPrintable(QString::number(worstRobot * 1e3)));
     }
+
+    void touchingPartsOfOneColour_areNotLocatedAsOne()
+    {
+        // Two parts of one colour touching make one blob, whose centroid lies between them: a pick there
+        // lands on neither (the soak's "picks at no part"). With the class's nominal size the blob is
+        // left out and counted; a single part of the class is still located.
+        const CameraModel cam = CameraModel::rigDefault({640, 480});
+        const SceneRenderer renderer(cam);
+        const VirtualCalibration chain = calibrateVirtualRig(renderer, 31);
+        QVERIFY2(chain.ok(), qPrintable(chain.error()));
+        const BeltMapping mapping(chain.intrinsics.calibration, chain.plane.calibration, chain.motion.calibration);
+        DetectorParams params = defaultDetectorParams();
+        params.roi = beltRoiPixels(cam, 0.44, 4);
+        const PartKind kind = referencePartKinds().front(); // red block 44 x 22 mm
+        const double cx = chain.boardCentre.x, cy = chain.boardCentre.y;
+        std::vector<GeneratedPart> parts;
+        auto add = [&](double x, double y, double angle) {
+            GeneratedPart g;
+            g.kind = 0;
+            g.part.colour = kind.colour;
+            g.part.length = kind.length;
+            g.part.width = kind.width;
+            g.part.height = kind.height;
+            g.part.x = cx + x;
+            g.part.y = cy + y;
+            g.part.angle = angle;
+            parts.push_back(g);
+        };
+        add(-0.12, -0.06, 0.0);                       // side by side, touching
+        add(-0.12, -0.06 + kind.width, 0.0);
+        add(0.03, 0.07, 0.3);                         // end to end, touching
+        add(0.03 + kind.length * std::cos(0.3), 0.07 + kind.length * std::sin(0.3), 0.3);
+        add(0.12, -0.05, 1.0);                        // alone
+        const DetectionResult result = FastDetector(params).detect(renderer.render(makeScene(parts, 3), 3));
+        QVERIFY2(result.ok(), qPrintable(result.message));
+        int red = 0;
+        for (const Detection &d : result.detections)
+            red += d.classIndex == 0 ? 1 : 0;
+        QCOMPARE(red, 3); // two merged pairs and the single part
+
+        std::size_t oversize = 0;
+        const auto unchecked = locateParts(mapping, result.detections, params, &oversize);
+        QCOMPARE(std::count_if(unchecked.begin(), unchecked.end(), [](const PartObservation &o) { return o.classIndex == 0; }), 3);
+        QCOMPARE(oversize, std::size_t(0)); // without a nominal size nothing is checked
+
+        params.classes[0].partLength = kind.length;
+        params.classes[0].partWidth = kind.width;
+        QVERIFY(validateParams(params).isEmpty());
+        const auto checked = locateParts(mapping, result.detections, params, &oversize);
+        std::vector<PartObservation> reds;
+        std::copy_if(checked.begin(), checked.end(), std::back_inserter(reds), [](const PartObservation &o) { return o.classIndex == 0; });
+        QCOMPARE(reds.size(), std::size_t(1));
+        QCOMPARE(oversize, std::size_t(2));
+        QVERIFY(cv::norm(reds.front().position - cv::Point2d(0.12, -0.05)) < 1e-3);
+    }
 };
 
 QTEST_GUILESS_MAIN(TestLocalisation)

@@ -50,6 +50,9 @@ vision::DetectorParams detectorParamsFor(const std::vector<PartClass> &classes)
         cc.range.satMin = std::min(90, sat / 2);
         cc.range.valMin = std::min(110, int(std::lround(0.55 * val)));
         cc.partHeight = classes[i].height;
+        const bool disc = classes[i].shape == PartShape::Circle;
+        cc.partLength = disc ? classes[i].width : std::max(classes[i].length, classes[i].width);
+        cc.partWidth = disc ? classes[i].width : std::min(classes[i].length, classes[i].width);
         const Rgb bgr = classes[i].bgr();
         cc.overlayColour = cv::Scalar(bgr.r, bgr.g, bgr.b);
         p.classes.push_back(cc);
