@@ -21,6 +21,8 @@
 #include <QThread>
 #include <QTimer>
 
+#include <memory>
+
 using namespace deltapick;
 
 namespace {
@@ -43,6 +45,35 @@ bool finishedWith(const QSignalSpy &spy, quint64 token)
     return false;
 }
 
+/// The rig without its cell, and a drive bus on its first bus, open.
+struct BusOnRig
+{
+    BusOnRig()
+    {
+        rig::VirtualRigConfig rc;
+        rc.withCell = false;
+        rig = std::make_unique<rig::VirtualRig>(rc);
+        std::string why;
+        if (!rig->start(&why)) {
+            error = QString::fromStdString(why);
+            return;
+        }
+        config = rig->driveBusConfigs(30).first();
+        bus = std::make_unique<drivebus::DriveBus>(config);
+        if (!bus->open())
+            error = bus->lastError();
+    }
+    ~BusOnRig()
+    {
+        bus.reset();
+        rig->stop();
+    }
+    std::unique_ptr<rig::VirtualRig> rig;
+    drivebus::DriveBusConfig config;
+    std::unique_ptr<drivebus::DriveBus> bus;
+    QString error;
+};
+
 } // namespace
 
 class TestDriveBusStalls : public QObject
@@ -54,14 +85,11 @@ private slots:
 
     void damagedAnswerReadInAPausedLoop_endsOnlyItsOwnTransaction()
     {
-        rig::VirtualRigConfig rc;
-        rc.withCell = false;
-        rig::VirtualRig rig(rc);
-        std::string why;
-        QVERIFY2(rig.start(&why), why.c_str());
-        const drivebus::DriveBusConfig config = rig.driveBusConfigs(30).first();
-        drivebus::DriveBus bus(config);
-        QVERIFY2(bus.open(), qPrintable(bus.lastError()));
+        BusOnRig f;
+        QVERIFY2(f.error.isEmpty(), qPrintable(f.error));
+        rig::VirtualRig &rig = *f.rig;
+        const drivebus::DriveBusConfig &config = f.config;
+        drivebus::DriveBus &bus = *f.bus;
         QSignalSpy finished(&bus, &drivebus::DriveBus::batchFinished);
         const drivebus::TransactionBatch status = control::statusBatch(config);
         QVERIFY(status.size() >= 2);
@@ -111,19 +139,15 @@ private slots:
         QVERIFY(bus.submit(status, 4));
         QVERIFY(QTest::qWaitFor([&] { return finishedWith(finished, 4); }, 3000));
         QCOMPARE(int(std::count_if(finished.begin(), finished.end(), [](const auto &a) { return a.at(0).template value<quint64>() == 3; })), 1);
-        rig.stop();
     }
 
     void hungAdapter_isReportedAsALostPortWithinTheGuardTime()
     {
-        rig::VirtualRigConfig rc;
-        rc.withCell = false;
-        rig::VirtualRig rig(rc);
-        std::string why;
-        QVERIFY2(rig.start(&why), why.c_str());
-        const drivebus::DriveBusConfig config = rig.driveBusConfigs(30).first();
-        drivebus::DriveBus bus(config);
-        QVERIFY2(bus.open(), qPrintable(bus.lastError()));
+        BusOnRig f;
+        QVERIFY2(f.error.isEmpty(), qPrintable(f.error));
+        rig::VirtualRig &rig = *f.rig;
+        const drivebus::DriveBusConfig &config = f.config;
+        drivebus::DriveBus &bus = *f.bus;
         QSignalSpy finished(&bus, &drivebus::DriveBus::batchFinished);
         QSignalSpy lost(&bus, &drivebus::DriveBus::connectionLost);
         const drivebus::TransactionBatch status = control::statusBatch(config);
@@ -153,7 +177,6 @@ private slots:
             ok += r.ok() ? 1 : 0;
         QVERIFY2(ok == int(after.size()), qPrintable(QStringLiteral("%1 of %2 answered").arg(ok).arg(after.size())));
         QCOMPARE(lost.size(), 1);
-        rig.stop();
     }
 };
 
