@@ -203,6 +203,7 @@ void DriveBus::sendNext(quint64 generation)
     const quint64 transaction = ++m_lastTransaction;
     m_inFlight = transaction;
     m_inFlightIndex = index;
+    m_guardStage = GuardStage::First;
     m_guard->start(transactionGuardMs());
     if (reply->isFinished()) { // broadcast
         handleReply(reply, index, generation, transaction);
@@ -328,6 +329,26 @@ void DriveBus::onGuardExpired()
 {
     if (m_inFlight == 0)
         return;
+    // A thread held up past the guard (a loaded PC) looks the same from here; the port tells them
+    // apart. Request sent: Qt's timer runs, give it one more guard time. Bytes still queued: look
+    // again shortly; if they have gone meanwhile the port sends (the thread was late), else it is hung.
+    auto *port = m_client ? m_client->findChild<QSerialPort *>() : nullptr;
+    if (port && m_guardStage == GuardStage::First) {
+        if (port->bytesToWrite() == 0) {
+            m_guardStage = GuardStage::Extended;
+            m_guard->start(transactionGuardMs());
+        } else {
+            m_guardStage = GuardStage::Probing;
+            m_probeBytes = port->bytesToWrite();
+            m_guard->start(20);
+        }
+        return;
+    }
+    if (port && m_guardStage == GuardStage::Probing && port->bytesToWrite() < m_probeBytes) {
+        m_guardStage = GuardStage::Extended;
+        m_guard->start(transactionGuardMs());
+        return;
+    }
     // Qt has not reported the request at all. Its response timer starts only once the request is
     // written, so most likely the port does not send; either way the bus cannot be trusted with the
     // next request. That is a broken port, as an unplugged one is.

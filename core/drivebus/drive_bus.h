@@ -19,8 +19,9 @@
 /// another one. And a guard timer watches Qt: it starts its response timer only once the request has
 /// been written, so on a port whose writes stall (an adapter or driver that hangs) the request would
 /// never end and the controller would wait for the batch forever. When Qt has not reported a
-/// request after transactionGuardMs(), the bus drops the batch and reports connectionLost(), as for an
-/// unplugged port (tests/integration/test_drive_bus_stalls.cpp).
+/// request after transactionGuardMs() and the port has not taken a byte of it 20 ms later (or after
+/// twice that when it has: a thread held up on a loaded PC), the bus drops the batch and reports
+/// connectionLost(), as for an unplugged port (tests/integration/test_drive_bus_stalls.cpp).
 
 #include "core/drivebus/bus_config.h"
 #include "core/drivebus/transaction.h"
@@ -105,6 +106,9 @@ private:
     quint64 m_lastTransaction = 0; ///< sequence number of the last request sent
     quint64 m_inFlight = 0;        ///< sequence number of the transaction not yet ended (0: none)
     int m_inFlightIndex = -1;
+    enum class GuardStage { First, Probing, Extended };
+    GuardStage m_guardStage = GuardStage::First; ///< how far the guard of the transaction in flight has run
+    qint64 m_probeBytes = 0;       ///< bytes queued at the port when the guard first ran out
     QTimer *m_guard = nullptr;
 };
 

@@ -9,6 +9,8 @@
 //    before the timeout, so this test passed before the sequence numbers too: it guards the path.)
 // 2. An adapter that hangs (writes stall without an error) starts no Qt timer at all, and nothing
 //    ended the request: the bus's guard must report the port as lost. Failed before (no end).
+// 3. A thread held up past the guard is not a hung adapter. (Failed with the first guard, which took
+//    it for one: "no result for a request within 160 ms".)
 #include "core/control/drive_commands.h"
 #include "core/drivebus/drive_bus.h"
 #include "core/rig/assembly/virtual_rig.h"
@@ -177,6 +179,26 @@ private slots:
             ok += r.ok() ? 1 : 0;
         QVERIFY2(ok == int(after.size()), qPrintable(QStringLiteral("%1 of %2 answered").arg(ok).arg(after.size())));
         QCOMPARE(lost.size(), 1);
+    }
+
+    void heldUpThread_isNotTakenForAHungAdapter()
+    {
+        // The bus's thread is held up longer than the guard right after a request was queued (a loaded
+        // PC): when it runs again the guard has expired with the request still in the port's buffer.
+        // The port takes it at once, so it is not hung: the batch must finish normally.
+        BusOnRig f;
+        QVERIFY2(f.error.isEmpty(), qPrintable(f.error));
+        drivebus::DriveBus &bus = *f.bus;
+        QSignalSpy finished(&bus, &drivebus::DriveBus::batchFinished);
+        QSignalSpy lost(&bus, &drivebus::DriveBus::connectionLost);
+        const drivebus::TransactionBatch status = control::statusBatch(f.config);
+        QVERIFY(bus.submit(status, 1));
+        QThread::msleep(static_cast<unsigned long>(bus.transactionGuardMs()) + 90);
+        QVERIFY(QTest::qWaitFor([&] { return finishedWith(finished, 1) || !lost.isEmpty(); }, 3000));
+        QVERIFY2(lost.isEmpty(), qPrintable(lost.isEmpty() ? QString() : lost.first().at(0).toString()));
+        const auto results = resultsOf(finished, 1);
+        for (const auto &r : results)
+            QVERIFY2(r.ok(), qPrintable(r.message));
     }
 };
 
