@@ -6,3 +6,4 @@ deltapick_add_test(NAME test_drive_bus_late_replies SOURCES test_drive_bus_late_
   LIBS deltapick::control deltapick::drivebus deltapick::rig LABELS integration TIMEOUT 120)
 deltapick_add_test(NAME test_drive_bus_stalls SOURCES test_drive_bus_stalls.cpp
   LIBS deltapick::control deltapick::drivebus deltapick::rig Qt6::SerialPort LABELS integration TIMEOUT 60)
+deltapick_add_test(NAME test_rig_clock SOURCES test_rig_clock.cpp LIBS deltapick::rig LABELS integration TIMEOUT 60)

@@ -92,6 +92,45 @@ private slots:
         QVERIFY(!runner.running());
     }
 
+    void heldOffThread_catchesUpTheWallClock()
+    {
+        // One step holds the thread for 100 ms (a busy host); with 250 steps of catch-up allowed the
+        // runner steps through the backlog and keeps the wall clock's time: no overrun, no time lost.
+        rig::PacedRunner runner(rig::PacedRunnerOptions{1e-3, 1.0, false, 250});
+        std::atomic<int> calls{0};
+        const auto t0 = std::chrono::steady_clock::now();
+        QVERIFY(runner.start([&] {
+            if (++calls == 50)
+                std::this_thread::sleep_for(100ms);
+            return true;
+        }));
+        std::this_thread::sleep_for(400ms);
+        runner.stop();
+        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        qInfo("held off 100 ms: %d steps in %.3f s, %llu overruns, %.3f s lost", calls.load(), wall,
+              static_cast<unsigned long long>(runner.overruns()), runner.lostTime());
+        QCOMPARE(runner.overruns(), std::uint64_t(0));
+        QCOMPARE(runner.lostTime(), 0.0);
+        QVERIFY2(calls.load() >= int(0.9 * wall / 1e-3), qPrintable(QStringLiteral("%1 steps in %2 s").arg(calls.load()).arg(wall)));
+    }
+
+    void heldOffPastTheBound_losesThatTime()
+    {
+        // Only 10 steps of catch-up allowed: the 100 ms hold is an overrun and ~90 ms of it are lost
+        // (the world is that much behind the wall clock from then on).
+        rig::PacedRunner runner(rig::PacedRunnerOptions{1e-3, 1.0, false, 10});
+        std::atomic<int> calls{0};
+        QVERIFY(runner.start([&] {
+            if (++calls == 50)
+                std::this_thread::sleep_for(100ms);
+            return true;
+        }));
+        std::this_thread::sleep_for(300ms);
+        runner.stop();
+        QVERIFY(runner.overruns() >= 1);
+        QVERIFY2(runner.lostTime() >= 0.085, qPrintable(QStringLiteral("lost %1 s").arg(runner.lostTime())));
+    }
+
     void stepReturningFalse_endsTheRun()
     {
         rig::PacedRunner runner(rig::PacedRunnerOptions{1e-3, 1.0, true, 10});

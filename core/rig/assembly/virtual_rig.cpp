@@ -134,6 +134,8 @@ bool VirtualRig::start(std::string *why, bool threaded)
         options.period = m_config.step;
         options.realTimeFactor = m_config.realTimeFactor;
         options.freeRunning = m_config.freeRunning;
+        if (std::isfinite(m_config.maxCatchUp) && m_config.maxCatchUp > 0.0 && m_config.step > 0.0)
+            options.maxCatchUpSteps = int(std::clamp(std::lround(m_config.maxCatchUp / m_config.step), 1L, 100000L));
         m_runner = std::make_unique<PacedRunner>(options);
         m_runner->start([this] {
             plantStep();
@@ -304,6 +306,11 @@ double VirtualRig::achievedRealTimeFactor() const
 std::uint64_t VirtualRig::overruns() const
 {
     return m_runner ? m_runner->overruns() : 0;
+}
+
+double VirtualRig::lostTime() const
+{
+    return m_runner ? m_runner->lostTime() : 0.0;
 }
 
 RtuBusServer *VirtualRig::busOfJoint(int joint) const

@@ -54,6 +54,11 @@ struct VirtualRigConfig
     double step = 1.0e-3;                      ///< plant period [s]
     double realTimeFactor = 1.0;
     bool freeRunning = false;                  ///< benchmarks: as fast as the CPU allows
+    /// [s] of simulated time (wall time at a real-time factor of 1) the plant catches up, stepping back to
+    /// back, after its thread was not scheduled; beyond it the world falls behind the wall clock and
+    /// lostTime() grows (PacedRunner). 0.25 s: with 10 steps (the runner's default) a 2-core PC under
+    /// AddressSanitizer lost time in bursts, a belt that paused for the camera and the encoder.
+    double maxCatchUp = 0.25;
     std::optional<kinematics::Pose> initialPose; ///< default: the kinematics' home pose
     std::uint64_t seed = 1;                    ///< faults and parts
     bool withCell = true;
@@ -119,6 +124,8 @@ public:
     void withCell(const std::function<void(CellWorld &)> &fn);
     [[nodiscard]] double achievedRealTimeFactor() const;
     [[nodiscard]] std::uint64_t overruns() const;
+    /// [s] the world has fallen behind the wall clock (the overruns' total; PacedRunner::lostTime()).
+    [[nodiscard]] double lostTime() const;
 
     // --- fault injection (any thread) ---------------------------------------------------------------
     void setDriveSilent(int joint, bool silent);

@@ -52,6 +52,7 @@ bool PacedRunner::start(StepFunction step)
     m_stop = false;
     m_steps = 0;
     m_overruns = 0;
+    m_lostNanos = 0;
     m_achievedFactor = 0.0;
     m_running = true;
     m_thread = std::thread(&PacedRunner::run, this, std::move(step));
@@ -82,6 +83,7 @@ void PacedRunner::run(StepFunction step)
                 sleepUntil(deadline);
             } else if (now - deadline > std::int64_t(m_options.maxCatchUpSteps) * wallPeriod) {
                 m_overruns.fetch_add(1, std::memory_order_relaxed);
+                m_lostNanos.fetch_add(now - deadline, std::memory_order_relaxed);
                 scheduleStart = now;
                 scheduled = 0;
             }

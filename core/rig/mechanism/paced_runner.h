@@ -4,8 +4,12 @@
 ///
 /// Paced: step k is released at t0 + k · period / realTimeFactor (absolute deadlines with
 /// clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME), so sleeping errors do not accumulate). It never runs
-/// ahead of its schedule; when it falls more than maxCatchUpSteps behind (a loaded host) it counts an
-/// overrun and restarts the schedule from now instead of bursting through the backlog.
+/// ahead of its schedule. Behind it (the thread was not scheduled for a while), it runs the missed steps
+/// back to back, so that the simulated world keeps the wall clock's time: a belt does not pause because
+/// the PC was busy. When it falls more than maxCatchUpSteps behind (a host too slow for real time) it
+/// counts an overrun, adds the time it gives up to lostTime() and restarts the schedule from now: from
+/// then on the world is that much behind the wall clock, which the clients (camera time stamps, the
+/// conveyor's encoder) see as a belt that paused.
 /// Stopping is bounded by one step plus one period / realTimeFactor.
 ///
 /// The runner knows nothing about what it steps: the step function owns any locking needed by the
@@ -23,7 +27,7 @@ struct PacedRunnerOptions
     double period = 1.0e-3;     ///< simulated time per step [s]
     double realTimeFactor = 1.0; ///< simulated seconds per wall second (> 0)
     bool freeRunning = false;    ///< ignore the clock: step as fast as possible
-    int maxCatchUpSteps = 10;    ///< steps behind schedule tolerated before an overrun resets it
+    int maxCatchUpSteps = 10;    ///< steps behind schedule caught up; more is an overrun that resets it
 };
 
 class PacedRunner
@@ -45,6 +49,8 @@ public:
     [[nodiscard]] bool running() const { return m_running.load(); }
     [[nodiscard]] std::uint64_t steps() const { return m_steps.load(); }
     [[nodiscard]] std::uint64_t overruns() const { return m_overruns.load(); }
+    /// Wall time given up by the overruns [s]: how far the simulated world is behind the wall clock.
+    [[nodiscard]] double lostTime() const { return double(m_lostNanos.load()) * 1e-9; }
     /// Simulated time / wall time of the last (or current) run; 0 before the first step.
     [[nodiscard]] double achievedRealTimeFactor() const { return m_achievedFactor.load(); }
     [[nodiscard]] const PacedRunnerOptions &options() const { return m_options; }
@@ -58,6 +64,7 @@ private:
     std::atomic<bool> m_running{false};
     std::atomic<std::uint64_t> m_steps{0};
     std::atomic<std::uint64_t> m_overruns{0};
+    std::atomic<std::int64_t> m_lostNanos{0};
     std::atomic<double> m_achievedFactor{0.0};
 };
 
