@@ -198,10 +198,15 @@ HeadlessReport runHeadless(const HeadlessOptions &o, QTextStream &out)
                 }
             }
         });
-        if (best < 0.015)
+        if (best < 0.015) {
             ++claimsPerPart[id];
-        else
+        } else {
             ++phantom;
+            qCDebug(lcHeadless, "pick at no part: track %d, touch point %.1f mm from the nearest part (%llu) at touchdown in %.0f ms; "
+                    "the simulated world is %.3f s behind the wall clock after %llu overruns",
+                    c.trackId, best * 1e3, static_cast<unsigned long long>(id), dt * 1e3, rig->lostTime(),
+                    static_cast<unsigned long long>(rig->overruns()));
+        }
         // Ground truth at touchdown: where the tool is against the top of that part.
         const int delay = std::max(0, int(std::lround((c.touchdownAt - vision::steadyNow()) * 1e3)));
         QTimer::singleShot(delay, cell, [&, id, c] {
@@ -389,6 +394,8 @@ HeadlessReport runHeadless(const HeadlessOptions &o, QTextStream &out)
     out << QStringLiteral("  control cycle median / p99          %1 / %2 ms\n").arg(motionStats.medianPeriod * 1e3, 0, 'f', 1).arg(motionStats.p99Period * 1e3, 0, 'f', 1);
     out << QStringLiteral("  CRC errors seen / replies damaged   %1 / %2 (rig: %3 requests, %4 % damaged)\n")
                .arg(motionStats.crcErrors).arg(rigCorrupted).arg(rigRequests).arg(100.0 * o.crcErrors, 0, 'f', 1);
+    out << QStringLiteral("  simulation behind the wall clock    %1 s in %2 overruns (plant at %3× real time)\n")
+               .arg(rig->lostTime(), 0, 'f', 3).arg(rig->overruns()).arg(rig->achievedRealTimeFactor(), 0, 'f', 3);
     out << QStringLiteral("  resident memory start / end / max   %1 / %2 / %3 kB\n").arg(report.rssStartKb).arg(report.rssEndKb).arg(report.rssMaxKb);
     out << QStringLiteral("  unsafe events                       %1 (%2 drive commands while faulted)\n").arg(report.unsafeEvents).arg(commandsWhileFaulted);
     QJsonArray faultJson;
@@ -450,6 +457,9 @@ HeadlessReport runHeadless(const HeadlessOptions &o, QTextStream &out)
         {QStringLiteral("crc_error_probability"), o.crcErrors},
         {QStringLiteral("rig_requests"), qint64(rigRequests)},
         {QStringLiteral("rig_corrupted_replies"), qint64(rigCorrupted)},
+        {QStringLiteral("rig_overruns"), qint64(rig->overruns())},
+        {QStringLiteral("rig_lost_time_s"), rig->lostTime()},
+        {QStringLiteral("rig_real_time_factor"), rig->achievedRealTimeFactor()},
         {QStringLiteral("crc_errors"), qint64(motionStats.crcErrors)},
         {QStringLiteral("comm_errors"), qint64(motionStats.commErrors)},
         {QStringLiteral("timeouts"), qint64(motionStats.timeouts)},
