@@ -203,6 +203,28 @@ private slots:
         QCOMPARE(b.suction.vacuumSwitch(), std::optional<bool>(false));
     }
 
+    void placedPart_isNotSuckedUpAgain_whenTheValveOpensWhereItWasReleased()
+    {
+        // The next drop at the same place: a part released beside the belt is in its bin, out of the
+        // cup's reach. (It stayed contactable, so a valve opened at the drop point picked it up again and
+        // the rig's ground truth counted it placed twice, or placed and then fallen: placed + fallen
+        // exceeded spawned in the ASan soak.)
+        Bench b;
+        QVERIFY(pick(b, Vec3::Zero()));
+        const Vec3 dropAt(0.10, 0.40, -0.70);
+        b.hold(dropAt, 0.0, 0.05);
+        b.suction.setValveOpen(false);
+        b.hold(dropAt, 0.0, 0.05);
+        QCOMPARE(b.part().state, rig::PartState::Placed);
+        b.suction.setValveOpen(true);
+        b.hold(dropAt, 0.0, 0.10);
+        QCOMPARE(b.suction.heldPart(), std::uint64_t(0));
+        QCOMPARE(b.part().state, rig::PartState::Placed);
+        QCOMPARE(b.world.counts().picked, std::uint64_t(1));
+        QVERIFY(!b.world.attach(b.id, dropAt, 0.0));
+        QCOMPARE(b.suction.vacuumSwitch(), std::optional<bool>(false)); // an open cup: no part
+    }
+
     void vacuumSwitch_hasHysteresis_andIsAbsentWhenNotFitted()
     {
         rig::SuctionParams p;

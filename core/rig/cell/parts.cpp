@@ -85,7 +85,7 @@ void PartWorld::followBelt(double beltPosition)
 bool PartWorld::attach(std::uint64_t id, const Vec3 &toolPosition, double toolPhi)
 {
     Part *p = findMutable(id);
-    if (!p || p->state == PartState::Held)
+    if (!p || p->state != PartState::OnBelt) // a Placed part is in its bin: out of the cup's reach
         return false;
     const Vec3 d = p->robotPose.position - toolPosition;
     const double c = std::cos(toolPhi), s = std::sin(toolPhi);

@@ -96,8 +96,8 @@ public:
     /// Moves every OnBelt part to the belt position [m] and retires those past the downstream end.
     void followBelt(double beltPosition);
 
-    /// Attaches a part to the tool (state Held), remembering its pose relative to the tool pose
-    /// (robot frame position [m], rotation φ [rad]).
+    /// Attaches an OnBelt part to the tool (state Held), remembering its pose relative to the tool pose
+    /// (robot frame position [m], rotation φ [rad]). False for any other state: Placed is final.
     bool attach(std::uint64_t id, const Vec3 &toolPosition, double toolPhi);
     /// Moves held parts with the tool.
     void followTool(const Vec3 &toolPosition, double toolPhi);

@@ -20,7 +20,7 @@ std::uint64_t Suction::contactPart(const Vec3 &toolPosition, const PartWorld &wo
     std::uint64_t best = 0;
     double bestDistance = m_params.centreTolerance;
     for (const Part &p : world.parts()) {
-        if (p.state == PartState::Held)
+        if (p.state != PartState::OnBelt) // held, or placed in a bin (which the cup cannot reach)
             continue;
         const double top = p.robotPose.position.z() + world.classOf(p).height;
         if (std::abs(toolPosition.z() - top) > m_params.contactTolerance)
