@@ -28,7 +28,13 @@ fi
 repo=$(cd "$(dirname "$0")/../.." && pwd)
 # ASan holds freed memory in a quarantine (256 MB by default) that fills for minutes and reads as growth of
 # the resident memory; 64 MB fills within the warm-up (the camera alone frees ~27 MB/s).
-export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:quarantine_size_mb=64}
+# ASan also keeps the stack of every allocation and free in its stack depot, which never shrinks. Its
+# fast unwinder follows frame pointers, and Debian's Qt, glib and OpenCV are built without them: past
+# the first library frame it reads whatever the stack holds, so nearly every stack is new and the
+# depot grew by 0.4 MB/s (2.4 million stacks, 132 MB after 330 s: docs/reliability.md). Two frames (the
+# allocator's entry and its caller, both read from frames that have a frame pointer) keep it bounded;
+# an error's own stack is unaffected (only the "allocated by" / "freed by" stacks are shortened).
+export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:quarantine_size_mb=64:malloc_context_size=2}
 export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$repo/tests/io/lsan-simavr.supp:print_suppressions=0}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 
