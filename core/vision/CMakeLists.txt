@@ -21,7 +21,6 @@ deltapick_add_core_library(vision
     scene_generator.h scene_generator.cpp
     rendered_camera.h rendered_camera.cpp
     latest_frame_buffer.h latest_frame_buffer.cpp
-    background_priority.h background_priority.cpp
     capture_worker.h capture_worker.cpp
     detection_types.h detection_types.cpp
     detector_params_io.h detector_params_io.cpp

@@ -1,7 +1,5 @@
 #include "core/vision/rendered_camera.h"
 
-#include "core/vision/background_priority.h"
-
 namespace deltapick::vision {
 
 RenderedCamera::RenderedCamera(RenderedCameraSettings settings, SceneProvider provider)
@@ -33,11 +31,6 @@ bool RenderedCamera::isOpen() const { return m_open; }
 
 GrabStatus RenderedCamera::grab(Frame &frame)
 {
-    // Rendering is the heavy work of the capture thread that calls this: background work
-    // (background_priority.h). The frame is stamped before it is rendered, so a slower render does not
-    // change what it shows, only how soon.
-    thread_local const bool lowered = lowerCurrentThreadPriority();
-    (void)lowered;
     if (!m_open) {
         setError(QStringLiteral("rendered camera is not open"));
         return GrabStatus::Disconnected;

@@ -1,6 +1,5 @@
 #include "core/vision/vision_worker.h"
 
-#include "core/vision/background_priority.h"
 #include "core/vision/detector_fast.h"
 
 #include <algorithm>
@@ -55,7 +54,6 @@ VisionStatistics VisionWorker::statistics() const
 
 void VisionWorker::run()
 {
-    lowerCurrentThreadPriority(); // detection: background work (background_priority.h)
     FastDetector detector(*m_settings->snapshot().params);
     std::uint64_t revision = m_settings->revision();
     std::uint64_t done = 0;
