@@ -11,6 +11,9 @@ void CycleStatisticsWindow::addPeriod(double period)
     if (!(period > 0.0) || !std::isfinite(period))
         return;
     ++m_totals.cycles;
+    m_totals.longestPeriod = std::max(m_totals.longestPeriod, period);
+    if (period > kLateCyclePeriod)
+        ++m_totals.lateCycles;
     if (m_periods.size() < m_window) {
         m_periods.push_back(period);
     } else {

@@ -1,6 +1,7 @@
 #pragma once
 /// Rolling statistics of the measured control-cycle period: mean, median, p99, max and p99 jitter
-/// over the last `window` cycles, plus the communication error counters.
+/// over the last `window` cycles, plus, since the start, the communication error counters, the longest
+/// period and the late cycles.
 
 #include "core/control/motion_types.h"
 

@@ -307,8 +307,12 @@ void MotionController::processReads()
     m_lastPeriod = period;
     // A cycle that carried a device-control sequence is long by design; the statistics describe the
     // cyclic traffic only.
-    if (period > 0.0 && !m_sequenceInCycle)
+    if (period > 0.0 && !m_sequenceInCycle) {
         m_stats.addPeriod(period);
+        if (period > kLateCyclePeriod)
+            qCWarning(lcMotion, "late control cycle: %.0f ms since the previous sample (state %s)", period * 1e3,
+                      motionStateName(m_state));
+    }
     m_sequenceInCycle = false;
 
     // Encoder plausibility: no joint can move further between two of its samples than its speed
@@ -490,8 +494,13 @@ void MotionController::computeCommands(double period)
                 joint = j;
             }
         if (m_config.followingErrorLimit > 0.0 && followingError > m_config.followingErrorLimit) {
-            raiseFault(QStringLiteral("following error on joint %1: %2 rad (limit %3 rad)")
-                           .arg(joint + 1).arg(qd[joint] - m_q[joint], 0, 'f', 4).arg(m_config.followingErrorLimit, 0, 'f', 3),
+            // A late cycle is the likeliest cause on a loaded PC: the drives ran on at the last command.
+            const QString late = m_lastPeriod > kLateCyclePeriod
+                                     ? QStringLiteral(", after a control cycle of %1 ms").arg(m_lastPeriod * 1e3, 0, 'f', 0)
+                                     : QString();
+            raiseFault(QStringLiteral("following error on joint %1: %2 rad (limit %3 rad)%4")
+                           .arg(joint + 1).arg(qd[joint] - m_q[joint], 0, 'f', 4).arg(m_config.followingErrorLimit, 0, 'f', 3)
+                           .arg(late),
                        false);
             u.setZero();
         }

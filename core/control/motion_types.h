@@ -67,6 +67,10 @@ struct TelemetrySample
 };
 
 /// Cycle period statistics over a sliding window.
+/// [s] A control period longer than this is a late cycle, counted and logged: about three cycles of four
+/// drives, and at a transfer's acceleration (~30 rad/s²) a 140 ms gap is already a 0.28 rad following error.
+inline constexpr double kLateCyclePeriod = 0.050;
+
 struct CycleStatistics
 {
     std::uint64_t cycles = 0;
@@ -75,6 +79,9 @@ struct CycleStatistics
     double p99Period = 0.0;    ///< [s]
     double maxPeriod = 0.0;    ///< [s]
     double p99Jitter = 0.0;    ///< p99 |T_k − median| [s]
+    // Since the start (the figures above describe the last window of cycles only):
+    double longestPeriod = 0.0;     ///< [s] the longest period
+    std::uint64_t lateCycles = 0;   ///< periods longer than kLateCyclePeriod
     std::uint64_t commErrors = 0;
     std::uint64_t crcErrors = 0;
     std::uint64_t timeouts = 0;

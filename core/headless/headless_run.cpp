@@ -394,8 +394,11 @@ HeadlessReport runHeadless(const HeadlessOptions &o, QTextStream &out)
     out << QStringLiteral("  control cycle median / p99          %1 / %2 ms\n").arg(motionStats.medianPeriod * 1e3, 0, 'f', 1).arg(motionStats.p99Period * 1e3, 0, 'f', 1);
     out << QStringLiteral("  CRC errors seen / replies damaged   %1 / %2 (rig: %3 requests, %4 % damaged)\n")
                .arg(motionStats.crcErrors).arg(rigCorrupted).arg(rigRequests).arg(100.0 * o.crcErrors, 0, 'f', 1);
-    out << QStringLiteral("  simulation behind the wall clock    %1 s in %2 overruns (plant at %3× real time)\n")
-               .arg(rig->lostTime(), 0, 'f', 3).arg(rig->overruns()).arg(rig->achievedRealTimeFactor(), 0, 'f', 3);
+    out << QStringLiteral("  control cycles late (> %1 ms)       %2, longest %3 ms (since the start)\n")
+               .arg(control::kLateCyclePeriod * 1e3, 0, 'f', 0).arg(motionStats.lateCycles).arg(motionStats.longestPeriod * 1e3, 0, 'f', 1);
+    out << QStringLiteral("  simulation behind the wall clock    %1 s in %2 overruns (plant at %3× real time, held off at most %4 ms)\n")
+               .arg(rig->lostTime(), 0, 'f', 3).arg(rig->overruns()).arg(rig->achievedRealTimeFactor(), 0, 'f', 3)
+               .arg(rig->maxLag() * 1e3, 0, 'f', 1);
     out << QStringLiteral("  resident memory start / end / max   %1 / %2 / %3 kB\n").arg(report.rssStartKb).arg(report.rssEndKb).arg(report.rssMaxKb);
     out << QStringLiteral("  unsafe events                       %1 (%2 drive commands while faulted)\n").arg(report.unsafeEvents).arg(commandsWhileFaulted);
     QJsonArray faultJson;
@@ -460,6 +463,9 @@ HeadlessReport runHeadless(const HeadlessOptions &o, QTextStream &out)
         {QStringLiteral("rig_overruns"), qint64(rig->overruns())},
         {QStringLiteral("rig_lost_time_s"), rig->lostTime()},
         {QStringLiteral("rig_real_time_factor"), rig->achievedRealTimeFactor()},
+        {QStringLiteral("rig_max_lag_ms"), rig->maxLag() * 1e3},
+        {QStringLiteral("control_cycle_longest_ms"), motionStats.longestPeriod * 1e3},
+        {QStringLiteral("control_late_cycles"), qint64(motionStats.lateCycles)},
         {QStringLiteral("crc_errors"), qint64(motionStats.crcErrors)},
         {QStringLiteral("comm_errors"), qint64(motionStats.commErrors)},
         {QStringLiteral("timeouts"), qint64(motionStats.timeouts)},

@@ -1,4 +1,4 @@
-foreach(name joint_controller joint_limiter telemetry_ring)
+foreach(name joint_controller joint_limiter telemetry_ring cycle_statistics)
   deltapick_add_test(NAME test_${name} SOURCES test_${name}.cpp LIBS deltapick::control LABELS unit)
 endforeach()
 foreach(name telemetry_csv emergency_frames)

@@ -111,6 +111,7 @@ private slots:
               static_cast<unsigned long long>(runner.overruns()), runner.lostTime());
         QCOMPARE(runner.overruns(), std::uint64_t(0));
         QCOMPARE(runner.lostTime(), 0.0);
+        QVERIFY2(runner.maxLag() >= 0.095, qPrintable(QStringLiteral("max lag %1 s").arg(runner.maxLag())));
         QVERIFY2(calls.load() >= int(0.9 * wall / 1e-3), qPrintable(QStringLiteral("%1 steps in %2 s").arg(calls.load()).arg(wall)));
     }
 

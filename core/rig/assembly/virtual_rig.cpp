@@ -313,6 +313,11 @@ double VirtualRig::lostTime() const
     return m_runner ? m_runner->lostTime() : 0.0;
 }
 
+double VirtualRig::maxLag() const
+{
+    return m_runner ? m_runner->maxLag() : 0.0;
+}
+
 RtuBusServer *VirtualRig::busOfJoint(int joint) const
 {
     if (m_buses.empty() || joint < 0 || joint > 3)

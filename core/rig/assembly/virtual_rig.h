@@ -126,6 +126,8 @@ public:
     [[nodiscard]] std::uint64_t overruns() const;
     /// [s] the world has fallen behind the wall clock (the overruns' total; PacedRunner::lostTime()).
     [[nodiscard]] double lostTime() const;
+    /// [s] the longest the plant thread has been behind its schedule (PacedRunner::maxLag()).
+    [[nodiscard]] double maxLag() const;
 
     // --- fault injection (any thread) ---------------------------------------------------------------
     void setDriveSilent(int joint, bool silent);

@@ -53,6 +53,7 @@ bool PacedRunner::start(StepFunction step)
     m_steps = 0;
     m_overruns = 0;
     m_lostNanos = 0;
+    m_maxLagNanos = 0;
     m_achievedFactor = 0.0;
     m_running = true;
     m_thread = std::thread(&PacedRunner::run, this, std::move(step));
@@ -81,7 +82,10 @@ void PacedRunner::run(StepFunction step)
             const std::int64_t now = nowNanos();
             if (now < deadline) {
                 sleepUntil(deadline);
-            } else if (now - deadline > std::int64_t(m_options.maxCatchUpSteps) * wallPeriod) {
+            } else if (now - deadline > m_maxLagNanos.load(std::memory_order_relaxed)) {
+                m_maxLagNanos.store(now - deadline, std::memory_order_relaxed);
+            }
+            if (now >= deadline && now - deadline > std::int64_t(m_options.maxCatchUpSteps) * wallPeriod) {
                 m_overruns.fetch_add(1, std::memory_order_relaxed);
                 m_lostNanos.fetch_add(now - deadline, std::memory_order_relaxed);
                 scheduleStart = now;

@@ -51,6 +51,8 @@ public:
     [[nodiscard]] std::uint64_t overruns() const { return m_overruns.load(); }
     /// Wall time given up by the overruns [s]: how far the simulated world is behind the wall clock.
     [[nodiscard]] double lostTime() const { return double(m_lostNanos.load()) * 1e-9; }
+    /// The longest the thread has been behind its schedule [s] (how long the host held it off).
+    [[nodiscard]] double maxLag() const { return double(m_maxLagNanos.load()) * 1e-9; }
     /// Simulated time / wall time of the last (or current) run; 0 before the first step.
     [[nodiscard]] double achievedRealTimeFactor() const { return m_achievedFactor.load(); }
     [[nodiscard]] const PacedRunnerOptions &options() const { return m_options; }
@@ -65,6 +67,7 @@ private:
     std::atomic<std::uint64_t> m_steps{0};
     std::atomic<std::uint64_t> m_overruns{0};
     std::atomic<std::int64_t> m_lostNanos{0};
+    std::atomic<std::int64_t> m_maxLagNanos{0};
     std::atomic<double> m_achievedFactor{0.0};
 };
 
