@@ -343,6 +343,69 @@ private slots:
         QVERIFY(!fromJson(j, c, errors));
         QVERIFY2(errors.join(QLatin1Char('\n')).contains(QStringLiteral("inputs.views[0][0]")), qPrintable(errors.join(QLatin1Char('\n'))));
     }
+
+    void fractionalOrHugeCounts_areRefused_data()
+    {
+        QTest::addColumn<QString>("field");
+        QTest::addColumn<QJsonValue>("value");
+        QTest::addColumn<QString>("expected");
+        // Found by fuzz_calibration (CI, 10 s): cols 0.5 passed "> 0", was stored as int 0 and the
+        // written file no longer read. A count beyond int would have been undefined behaviour.
+        QTest::newRow("cols 0.5") << QStringLiteral("cols") << QJsonValue(0.5) << QStringLiteral("inputs.board.cols");
+        QTest::newRow("rows 2.5") << QStringLiteral("rows") << QJsonValue(2.5) << QStringLiteral("inputs.board.rows");
+        QTest::newRow("cols 1e10") << QStringLiteral("cols") << QJsonValue(1e10) << QStringLiteral("inputs.board.cols");
+        QTest::newRow("image width 640.5") << QStringLiteral("width") << QJsonValue(640.5) << QStringLiteral("inputs.imageSize");
+        QTest::newRow("image width 1e12") << QStringLiteral("width") << QJsonValue(1e12) << QStringLiteral("inputs.imageSize");
+        QTest::newRow("image width 70000") << QStringLiteral("width") << QJsonValue(70000) << QStringLiteral("inputs.imageSize");
+    }
+
+    void fractionalOrHugeCounts_areRefused()
+    {
+        QFETCH(QString, field);
+        QFETCH(QJsonValue, value);
+        QFETCH(QString, expected);
+        QJsonObject board{{QStringLiteral("cols"), 9}, {QStringLiteral("rows"), 6}, {QStringLiteral("squareSize"), 0.02}};
+        QJsonArray size{640, 480};
+        if (field == QLatin1String("width"))
+            size = QJsonArray{value, 480};
+        else
+            board.insert(field, value);
+        StepJson j;
+        j.inputs = QJsonObject{{QStringLiteral("board"), board}, {QStringLiteral("imageSize"), size},
+                               {QStringLiteral("views"), QJsonArray{}}};
+        j.result = QJsonObject{{QStringLiteral("cameraMatrix"), QJsonArray{QJsonArray{627.4, 0, 324.3}, QJsonArray{0, 628.1, 237.9}, QJsonArray{0, 0, 1}}},
+                               {QStringLiteral("distortion"), QJsonArray{-0.12, 0.048, 0.0004, 0.0003, 0}}};
+        j.residuals = QJsonObject{{QStringLiteral("coverage"), 0.6}, {QStringLiteral("perViewRms"), QJsonArray{}}, {QStringLiteral("rms"), 0.07}};
+        IntrinsicsCalibration c{};
+        QStringList errors;
+        QVERIFY(!fromJson(j, c, errors));
+        QVERIFY2(errors.join(QLatin1Char('\n')).contains(expected), qPrintable(errors.join(QLatin1Char('\n'))));
+    }
+
+    void fractionalReportCount_isRefused()
+    {
+        // The same for a validation report's point count (belt plane, registration).
+        const auto reportWith = [](const QJsonValue &count) {
+            return QJsonObject{{QStringLiteral("count"), count}, {QStringLiteral("rms"), 0.0001}, {QStringLiteral("mean"), 0.0001},
+                               {QStringLiteral("max"), 0.0002}, {QStringLiteral("errors"), QJsonArray{0.0001, 0.0001}}};
+        };
+        RegistrationCalibration good{};
+        good.robotFromBelt.setIdentity();
+        StepJson j = toJson(good);
+        {
+            RegistrationCalibration c{};
+            QStringList errors;
+            QVERIFY2(fromJson(j, c, errors), qPrintable(errors.join(QLatin1Char('\n'))));
+        }
+        for (const QJsonValue &count : {QJsonValue(2.5), QJsonValue(-1), QJsonValue(3e9)}) {
+            j.residuals.insert(QStringLiteral("validation"), reportWith(count));
+            RegistrationCalibration c{};
+            QStringList errors;
+            QVERIFY2(!fromJson(j, c, errors), qPrintable(QString::number(count.toDouble())));
+            QVERIFY2(errors.join(QLatin1Char('\n')).contains(QStringLiteral("residuals.validation.count")),
+                     qPrintable(errors.join(QLatin1Char('\n'))));
+        }
+    }
 };
 
 QTEST_GUILESS_MAIN(TestCalibration)

@@ -77,6 +77,10 @@ QJsonArray pairs(const std::vector<PointPair> &pp)
 
 // ---- reading ----
 
+constexpr int kMaxCorners = 1000;     ///< inner corners of a chessboard along one side
+constexpr int kMaxImageSide = 32768;  ///< [px] keeps width × height within int (cv::Size::area)
+constexpr int kMaxCount = 1000000;    ///< points in a validation report
+
 class Reader
 {
 public:
@@ -99,6 +103,27 @@ public:
             return 0.0;
         }
         return d;
+    }
+
+    /// A whole number in [min, max]: a count, a board's corners, an image side. 0.5 must not pass as
+    /// "> 0" and then be stored as 0, and a value beyond int must not reach a cast.
+    int integer(const QJsonValue &v, const QString &field, int min, int max)
+    {
+        if (!v.isDouble()) {
+            fail(field, v.isUndefined() ? QStringLiteral("missing") : QStringLiteral("not a number"));
+            return 0;
+        }
+        const double d = v.toDouble();
+        if (!(d >= min && d <= max) || d != std::floor(d)) {
+            fail(field, QStringLiteral("= %1: must be a whole number from %2 to %3").arg(d).arg(min).arg(max));
+            return 0;
+        }
+        return int(d);
+    }
+
+    int integer(const QJsonObject &o, const QString &prefix, const char *key, int min, int max)
+    {
+        return integer(o.value(QLatin1String(key)), prefix + QLatin1Char('.') + QLatin1String(key), min, max);
     }
 
     bool array(const QJsonValue &v, const QString &field, qsizetype size, std::vector<double> &out)
@@ -185,8 +210,8 @@ public:
     {
         const QJsonObject j = o.value(QLatin1String("board")).toObject();
         const QString field = prefix + QStringLiteral(".board");
-        b.innerCorners.width = int(number(j, field, "cols", true));
-        b.innerCorners.height = int(number(j, field, "rows", true));
+        b.innerCorners.width = integer(j, field, "cols", 1, kMaxCorners);
+        b.innerCorners.height = integer(j, field, "rows", 1, kMaxCorners);
         b.squareSize = number(j, field, "squareSize", true);
     }
 
@@ -194,7 +219,7 @@ public:
     {
         const QJsonObject j = o.value(QLatin1String(key)).toObject();
         const QString field = prefix + QLatin1Char('.') + QLatin1String(key);
-        r.count = int(number(j, field, "count"));
+        r.count = integer(j, field, "count", 0, kMaxCount);
         r.rms = number(j, field, "rms");
         r.mean = number(j, field, "mean");
         r.max = number(j, field, "max");
@@ -253,11 +278,13 @@ bool fromJson(const StepJson &j, IntrinsicsCalibration &c, QStringList &errors)
 {
     Reader r(errors);
     r.board(j.inputs, kInputs, c.board);
-    std::vector<double> size;
-    if (r.array(j.inputs.value(QLatin1String("imageSize")), QStringLiteral("inputs.imageSize"), 2, size))
-        c.imageSize = cv::Size(int(size[0]), int(size[1]));
-    if (c.imageSize.area() <= 0)
-        r.fail(QStringLiteral("inputs.imageSize"), QStringLiteral("must be positive"));
+    const QString sizeField = QStringLiteral("inputs.imageSize");
+    const QJsonArray size = j.inputs.value(QLatin1String("imageSize")).toArray();
+    if (size.size() == 2)
+        c.imageSize = cv::Size(r.integer(size[0], sizeField + QStringLiteral("[0]"), 1, kMaxImageSide),
+                               r.integer(size[1], sizeField + QStringLiteral("[1]"), 1, kMaxImageSide));
+    else
+        r.fail(sizeField, QStringLiteral("expected [width, height] in pixels"));
     c.imagePoints.clear();
     const QJsonArray views = j.inputs.value(QLatin1String("views")).toArray();
     for (qsizetype i = 0; i < views.size(); ++i) {
