@@ -16,7 +16,7 @@ add_library(deltapick_core INTERFACE)
 add_library(deltapick::core ALIAS deltapick_core)
 
 # Subsystems, in dependency order. A folder joins the build once it has a CMakeLists.txt.
-foreach(subsystem files kinematics motion config control modbus drives drivebus rig io vision production cell teach headless)
+foreach(subsystem files platform kinematics motion config control modbus drives drivebus rig io vision production cell teach headless)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${subsystem}/CMakeLists.txt)
     add_subdirectory(${subsystem})
   endif()

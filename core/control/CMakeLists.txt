@@ -10,5 +10,5 @@ deltapick_add_core_library(control
     motion_thread.h motion_thread.cpp
     telemetry_csv.h telemetry_csv.cpp
     emergency_frames.h emergency_frames.cpp
-  LINKS deltapick::files deltapick::kinematics deltapick::motion deltapick::drivebus Eigen3::Eigen Qt6::Core)
+  LINKS deltapick::files deltapick::platform deltapick::kinematics deltapick::motion deltapick::drivebus Eigen3::Eigen Qt6::Core)
 set_target_properties(deltapick_control PROPERTIES AUTOMOC ON)

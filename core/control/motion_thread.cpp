@@ -3,7 +3,10 @@
 #include "core/control/emergency_frames.h"
 
 #include <QEventLoop>
+#include <QLoggingCategory>
 #include <QTimer>
+
+Q_DECLARE_LOGGING_CATEGORY(lcMotion)
 
 namespace deltapick::control {
 
@@ -14,9 +17,16 @@ MotionThread::MotionThread(const MotionConfig &config, QObject *parent)
 {
     m_thread.setObjectName(QStringLiteral("motion"));
     connect(&m_thread, &QThread::started, &m_thread, [this] {
+        // QThread's priorities do nothing for a normal Linux thread: ask for SCHED_FIFO (thread_scheduling.h).
+        m_scheduling = platform::requestRealTimeScheduling(m_config.realTimePriority);
+        if (m_scheduling.realTime || m_config.realTimePriority == 0)
+            qCInfo(lcMotion, "motion thread: %s", m_scheduling.description.c_str());
+        else
+            qCWarning(lcMotion, "motion thread: %s", m_scheduling.description.c_str());
         // Created here, so it and its buses and timers live in the worker thread.
-        m_controller = new MotionController(m_config, m_telemetry);
-        emit controllerReady(m_controller);
+        auto *controller = new MotionController(m_config, m_telemetry);
+        m_controller.store(controller);
+        emit controllerReady(controller);
     }, Qt::DirectConnection);
 }
 
@@ -35,9 +45,9 @@ void MotionThread::start()
     static const bool crashHandlerInstalled = installCrashHandler();
     Q_UNUSED(crashHandlerInstalled);
 #endif
-    m_thread.start(QThread::TimeCriticalPriority);
+    m_thread.start();
     // Wait until the controller exists so callers can invoke() at once.
-    while (!m_controller && m_thread.isRunning())
+    while (!m_controller.load() && m_thread.isRunning())
         QThread::msleep(1);
 }
 
@@ -45,14 +55,14 @@ void MotionThread::stop(int timeoutMs)
 {
     if (!m_thread.isRunning())
         return;
-    MotionController *c = m_controller;
+    MotionController *c = m_controller.load();
     if (c) {
         QMetaObject::invokeMethod(c, [c, timeoutMs] {
             c->shutdown(std::max(100, timeoutMs / 2));
             delete c;
         }, Qt::BlockingQueuedConnection);
     }
-    m_controller = nullptr;
+    m_controller.store(nullptr);
     m_thread.quit();
     m_thread.wait(QDeadlineTimer(timeoutMs));
 }

@@ -6,9 +6,11 @@
 /// QThread::terminate().
 
 #include "core/control/motion_controller.h"
+#include "core/platform/thread_scheduling.h"
 
 #include <QThread>
 
+#include <atomic>
 #include <memory>
 
 namespace deltapick::control {
@@ -21,23 +23,25 @@ public:
     explicit MotionThread(const MotionConfig &config, QObject *parent = nullptr);
     ~MotionThread() override;
 
-    /// Starts the worker thread (real-time priority is requested where the system allows it). The
-    /// first start installs the crash handler that writes zero speed to every open RTU bus.
+    /// Starts the worker thread, which asks for SCHED_FIFO at MotionConfig::realTimePriority (granted
+    /// where the user's RLIMIT_RTPRIO allows it, see scheduling()). The first start installs the crash
+    /// handler that writes zero speed to every open RTU bus.
     void start();
     /// Zero speed, disable, close, join; waits at most timeoutMs.
     void stop(int timeoutMs = 2000);
 
     [[nodiscard]] std::shared_ptr<TelemetryBuffer> telemetry() const { return m_telemetry; }
     /// The controller object: connect to its signals (queued); call it only through invoke().
-    [[nodiscard]] MotionController *controller() const { return m_controller; }
+    [[nodiscard]] MotionController *controller() const { return m_controller.load(); }
+    /// The worker thread's scheduling as the kernel reported it after the request (valid after start()).
+    [[nodiscard]] platform::SchedulingResult scheduling() const { return m_scheduling; }
 
     /// Queues `fn(controller)` into the controller's thread.
     template<typename Fn>
     void invoke(Fn &&fn)
     {
-        if (m_controller)
-            QMetaObject::invokeMethod(m_controller, [c = m_controller, f = std::forward<Fn>(fn)]() mutable { f(*c); },
-                                      Qt::QueuedConnection);
+        if (MotionController *c = m_controller.load())
+            QMetaObject::invokeMethod(c, [c, f = std::forward<Fn>(fn)]() mutable { f(*c); }, Qt::QueuedConnection);
     }
 
 signals:
@@ -48,7 +52,8 @@ private:
     MotionConfig m_config;
     std::shared_ptr<TelemetryBuffer> m_telemetry;
     QThread m_thread;
-    MotionController *m_controller = nullptr;
+    platform::SchedulingResult m_scheduling; ///< written in the worker before m_controller, read after start()
+    std::atomic<MotionController *> m_controller{nullptr};
 };
 
 } // namespace deltapick::control

@@ -47,6 +47,10 @@ struct MotionConfig
     /// bus's own bound, a timeout and the wait for a late reply for every transaction (DriveBus), so it
     /// fires only when a bus broke its promise to end every transaction.
     int phaseDeadlinePerTransactionMs = 0;
+    /// SCHED_FIFO priority [1, 99] the motion thread asks for; 0 = normal scheduling. Linux ignores
+    /// QThread's priorities, so without it the loop competes with vision for the cores
+    /// (thread_scheduling.h). 30: below the kernel's threaded interrupt handlers (50).
+    int realTimePriority = 30;
 
     [[nodiscard]] JointLimiterConfig limiterConfig() const;
 };
@@ -66,11 +70,12 @@ struct TelemetrySample
     std::uint32_t commErrors = 0; ///< failed transactions in this cycle
 };
 
-/// Cycle period statistics over a sliding window.
-/// [s] A control period longer than this is a late cycle, counted and logged: about three cycles of four
-/// drives, and at a transfer's acceleration (~30 rad/s²) a 140 ms gap is already a 0.28 rad following error.
+/// [s] A control period longer than this is a late cycle, counted and logged. While a cycle is late the
+/// drives run on at their last speed command: at a joint acceleration of 30 rad/s² a gap of 140 ms is
+/// ½·a·t² = 0.29 rad of following error.
 inline constexpr double kLateCyclePeriod = 0.050;
 
+/// Cycle period statistics over a sliding window, and since the start.
 struct CycleStatistics
 {
     std::uint64_t cycles = 0;

@@ -1,0 +1,5 @@
+# core/platform: what the operating system is asked for beyond Qt (real-time scheduling of a thread).
+# Plain C++ and POSIX: the virtual rig's std::threads use it too.
+deltapick_add_core_library(platform
+  SOURCES
+    thread_scheduling.h thread_scheduling.cpp)
