@@ -399,6 +399,10 @@ HeadlessReport runHeadless(const HeadlessOptions &o, QTextStream &out)
     out << QStringLiteral("  simulation behind the wall clock    %1 s in %2 overruns (plant at %3× real time, held off at most %4 ms)\n")
                .arg(rig->lostTime(), 0, 'f', 3).arg(rig->overruns()).arg(rig->achievedRealTimeFactor(), 0, 'f', 3)
                .arg(rig->maxLag() * 1e3, 0, 'f', 1);
+    const platform::SchedulingResult motionScheduling = vc.motion()->scheduling();
+    out << QStringLiteral("  scheduling: motion / rig threads    %1 / %2\n")
+               .arg(QString::fromStdString(motionScheduling.description).section(QLatin1Char(':'), 0, 0),
+                    rig->realTime() ? QStringLiteral("SCHED_FIFO %1").arg(rig->config().realTimePriority) : QStringLiteral("normal scheduling"));
     out << QStringLiteral("  resident memory start / end / max   %1 / %2 / %3 kB\n").arg(report.rssStartKb).arg(report.rssEndKb).arg(report.rssMaxKb);
     out << QStringLiteral("  unsafe events                       %1 (%2 drive commands while faulted)\n").arg(report.unsafeEvents).arg(commandsWhileFaulted);
     QJsonArray faultJson;
@@ -466,6 +470,8 @@ HeadlessReport runHeadless(const HeadlessOptions &o, QTextStream &out)
         {QStringLiteral("rig_max_lag_ms"), rig->maxLag() * 1e3},
         {QStringLiteral("control_cycle_longest_ms"), motionStats.longestPeriod * 1e3},
         {QStringLiteral("control_late_cycles"), qint64(motionStats.lateCycles)},
+        {QStringLiteral("motion_thread_realtime"), motionScheduling.realTime},
+        {QStringLiteral("rig_threads_realtime"), rig->realTime()},
         {QStringLiteral("crc_errors"), qint64(motionStats.crcErrors)},
         {QStringLiteral("comm_errors"), qint64(motionStats.commErrors)},
         {QStringLiteral("timeouts"), qint64(motionStats.timeouts)},

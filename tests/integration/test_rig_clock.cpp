@@ -2,6 +2,8 @@
 // a busy PC (two cores under AddressSanitizer) does: the camera stamps its frames and the conveyor's
 // encoder reports on the wall clock, so a world that falls behind is a belt that paused, and the cell's
 // belt-synchronous picks land behind their parts (the one-hour ASan soak's "picks at no part").
+#include "realtime_probe.h"
+
 #include "core/rig/assembly/virtual_rig.h"
 
 #include <QTest>
@@ -44,6 +46,35 @@ private slots:
         // The world ran no longer than the wall clock, and lost at most the scheduling slack (not the 120 ms).
         QVERIFY(worldTime <= wall + 0.002);
         QVERIFY2(worldTime > wall - 0.080, qPrintable(QStringLiteral("world %1 s, wall %2 s").arg(worldTime).arg(wall)));
+        rig.stop();
+    }
+
+    void rigThreads_runUnderSchedFifo_whereAllowed_neverFreeRunning()
+    {
+        // The plant and the drives' buses stand for hardware with processors of its own: no load on the
+        // PC may hold them off (issue #9). A free-running rig never sleeps and stays at normal priority.
+        const bool allowed = test::realTimeAllowed(40);
+        rig::VirtualRigConfig config;
+        config.withCell = false;
+        QCOMPARE(config.realTimePriority, 40);
+        {
+            rig::VirtualRig rig(config);
+            std::string why;
+            QVERIFY2(rig.start(&why), why.c_str());
+            if (allowed) {
+                QTRY_VERIFY(rig.realTime());
+            } else {
+                QTest::qWait(200);
+                QVERIFY(!rig.realTime());
+            }
+            rig.stop();
+        }
+        config.freeRunning = true;
+        rig::VirtualRig rig(config);
+        std::string why;
+        QVERIFY2(rig.start(&why), why.c_str());
+        QTest::qWait(200);
+        QVERIFY(!rig.realTime());
         rig.stop();
     }
 };

@@ -1,8 +1,12 @@
 // The paced thread runner: the mechanism stepped in its own thread, paced or free-running.
+#include "realtime_probe.h"
+
 #include "core/rig/mechanism/mechanism_sim.h"
 #include "core/rig/mechanism/paced_runner.h"
 
 #include <QTest>
+
+#include <sched.h>
 
 #include <chrono>
 #include <cmath>
@@ -144,6 +148,29 @@ private slots:
         runner.stop();
         QVERIFY(runner.start([] { return false; })); // restartable after stop()
         runner.stop();
+    }
+
+    void pacedThread_asksForSchedFifo_freeRunningNever()
+    {
+        const bool allowed = test::realTimeAllowed(40);
+        for (const bool freeRunning : {false, true}) {
+            rig::PacedRunnerOptions options;
+            options.freeRunning = freeRunning;
+            options.realTimePriority = 40;
+            rig::PacedRunner runner(options);
+            std::atomic<int> policy{-1};
+            QVERIFY(runner.start([&] {
+                policy = sched_getscheduler(0) & ~SCHED_RESET_ON_FORK;
+                return false;
+            }));
+            const auto t0 = std::chrono::steady_clock::now();
+            while (runner.running() && std::chrono::steady_clock::now() - t0 < 2s)
+                std::this_thread::sleep_for(1ms);
+            runner.stop();
+            const bool expected = allowed && !freeRunning;
+            QCOMPARE(policy.load(), expected ? SCHED_FIFO : SCHED_OTHER);
+            QCOMPARE(runner.realTime(), expected);
+        }
     }
 };
 

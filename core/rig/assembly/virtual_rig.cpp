@@ -94,6 +94,7 @@ bool VirtualRig::start(std::string *why, bool threaded)
         base.responseLatency = m_config.driveLatency;
         base.emulateWireTiming = m_config.emulateWireTiming;
         base.seed = m_config.seed;
+        base.realTimePriority = m_config.freeRunning ? 0 : m_config.realTimePriority;
         std::vector<std::shared_ptr<modbus::SlaveDevice>> devices(m_drives.begin(), m_drives.end());
         m_buses = makeRtuBuses(devices, m_config.topology, base, m_config.linkPrefix);
         for (auto &bus : m_buses)
@@ -134,6 +135,7 @@ bool VirtualRig::start(std::string *why, bool threaded)
         options.period = m_config.step;
         options.realTimeFactor = m_config.realTimeFactor;
         options.freeRunning = m_config.freeRunning;
+        options.realTimePriority = m_config.realTimePriority;
         if (std::isfinite(m_config.maxCatchUp) && m_config.maxCatchUp > 0.0 && m_config.step > 0.0)
             options.maxCatchUpSteps = int(std::clamp(std::lround(m_config.maxCatchUp / m_config.step), 1L, 100000L));
         m_runner = std::make_unique<PacedRunner>(options);
@@ -231,6 +233,13 @@ std::vector<std::string> VirtualRig::busDevicePaths() const
 std::uint16_t VirtualRig::tcpPort() const
 {
     return m_tcp ? m_tcp->port() : 0;
+}
+
+bool VirtualRig::realTime() const
+{
+    if (!m_runner || !m_runner->realTime() || m_buses.empty())
+        return false;
+    return std::all_of(m_buses.begin(), m_buses.end(), [](const auto &bus) { return bus->realTime(); });
 }
 
 int VirtualRig::encoderResolution() const

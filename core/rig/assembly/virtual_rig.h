@@ -59,6 +59,11 @@ struct VirtualRigConfig
     /// lostTime() grows (PacedRunner). 0.25 s: with 10 steps (the runner's default) a 2-core PC under
     /// AddressSanitizer lost time in bursts, a belt that paused for the camera and the encoder.
     double maxCatchUp = 0.25;
+    /// SCHED_FIFO priority of the plant thread and the bus threads (0 = normal scheduling; where the
+    /// user may have it: platform/thread_scheduling.h). They stand for the drives' and the mechanism's
+    /// own processors, which no load on the PC holds off; 40 is above DeltaPick's motion thread (30),
+    /// which waits for their answers. Not for a free-running rig (it never sleeps).
+    int realTimePriority = 40;
     std::optional<kinematics::Pose> initialPose; ///< default: the kinematics' home pose
     std::uint64_t seed = 1;                    ///< faults and parts
     bool withCell = true;
@@ -116,6 +121,9 @@ public:
     /// The drive-bus configuration that connects DeltaPick's controller to this rig's buses.
     [[nodiscard]] QVector<drivebus::DriveBusConfig> driveBusConfigs(int timeoutMs = 30) const;
     [[nodiscard]] int encoderResolution() const;
+    /// Whether the plant thread and every bus thread got SCHED_FIFO (each sets it as it starts; false
+    /// before start() and without a plant thread).
+    [[nodiscard]] bool realTime() const;
     [[nodiscard]] double gearRatio() const;
     [[nodiscard]] kinematics::Pose initialPose() const { return m_initialPose; }
 

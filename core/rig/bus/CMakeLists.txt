@@ -10,7 +10,7 @@ deltapick_add_core_library(rig_bus
     rtu_bus_server.h rtu_bus_server.cpp
     modbus_tcp_server.h modbus_tcp_server.cpp
     bus_topology.h bus_topology.cpp
-  LINKS deltapick::modbus Threads::Threads util)
+  LINKS deltapick::modbus deltapick::platform Threads::Threads util)
 
 # Stand-alone virtual drives ("drives only" rig): prints the device paths, serves until Ctrl-C.
 qt_add_executable(deltapick-virtual-drives virtual_drives_main.cpp)

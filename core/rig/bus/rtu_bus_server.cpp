@@ -1,6 +1,7 @@
 #include "core/rig/bus/rtu_bus_server.h"
 
 #include "core/modbus/rtu_frame.h"
+#include "core/platform/thread_scheduling.h"
 
 #include <array>
 #include <cerrno>
@@ -282,6 +283,8 @@ bool RtuBusServer::writeReply(const modbus::Bytes &adu)
 void RtuBusServer::threadMain()
 {
     prctl(PR_SET_TIMERSLACK, 1000UL); // 1 µs slack, and the last 150 µs spun: releases within ~10 µs
+    if (m_config.realTimePriority != 0)
+        m_realTime = platform::requestRealTimeScheduling(m_config.realTimePriority).realTime;
     modbus::RtuFrameAssembler assembler;
     SerialTransactionQueue queue;
     const SerialTransactionQueue::Timing timing{m_config.line, m_config.emulateWireTiming};

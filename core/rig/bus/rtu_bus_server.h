@@ -42,6 +42,8 @@ struct RtuBusConfig
     std::string linkPath;                             ///< optional stable symlink to the pty
     std::uint64_t seed = 1;                           ///< fault random source
     BusFaults faults;
+    /// SCHED_FIFO priority [1, 99] of the serving thread (platform/thread_scheduling.h); 0 = normal.
+    int realTimePriority = 0;
 };
 
 class RtuBusServer
@@ -58,6 +60,8 @@ public:
     /// Stops serving; queued requests and unsent replies are dropped.
     void stop();
     [[nodiscard]] bool isRunning() const { return m_thread.joinable(); }
+    /// Whether the serving thread got SCHED_FIFO, as the kernel reported it (false before start()).
+    [[nodiscard]] bool realTime() const { return m_realTime.load(); }
 
     /// The pty slave, e.g. "/dev/pts/7"; the symlink if one was configured.
     [[nodiscard]] std::string devicePath() const { return m_pty.slavePath(); }
@@ -128,6 +132,7 @@ private:
     std::function<void(const TransactionTrace &)> m_trace;
     int m_wakeFd = -1;
     std::atomic<bool> m_stop{false};
+    std::atomic<bool> m_realTime{false};
     std::thread m_thread;
 };
 

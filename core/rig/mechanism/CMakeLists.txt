@@ -8,4 +8,4 @@ deltapick_add_core_library(rig_mechanism
     holding_torque.h holding_torque.cpp
     mechanism_sim.h mechanism_sim.cpp
     paced_runner.h paced_runner.cpp
-  LINKS deltapick::kinematics Eigen3::Eigen Threads::Threads)
+  LINKS deltapick::kinematics deltapick::platform Eigen3::Eigen Threads::Threads)

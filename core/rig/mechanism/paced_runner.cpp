@@ -1,5 +1,7 @@
 #include "core/rig/mechanism/paced_runner.h"
 
+#include "core/platform/thread_scheduling.h"
+
 #include <time.h>
 
 #include <cerrno>
@@ -55,6 +57,7 @@ bool PacedRunner::start(StepFunction step)
     m_lostNanos = 0;
     m_maxLagNanos = 0;
     m_achievedFactor = 0.0;
+    m_realTime = false;
     m_running = true;
     m_thread = std::thread(&PacedRunner::run, this, std::move(step));
     return true;
@@ -70,6 +73,8 @@ void PacedRunner::stop()
 
 void PacedRunner::run(StepFunction step)
 {
+    if (!m_options.freeRunning && m_options.realTimePriority != 0)
+        m_realTime = platform::requestRealTimeScheduling(m_options.realTimePriority).realTime;
     const auto wallPeriod = static_cast<std::int64_t>(
         std::llround(m_options.period / m_options.realTimeFactor * double(kNanosPerSecond)));
     const std::int64_t start = nowNanos();

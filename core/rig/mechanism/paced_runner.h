@@ -28,6 +28,9 @@ struct PacedRunnerOptions
     double realTimeFactor = 1.0; ///< simulated seconds per wall second (> 0)
     bool freeRunning = false;    ///< ignore the clock: step as fast as possible
     int maxCatchUpSteps = 10;    ///< steps behind schedule caught up; more is an overrun that resets it
+    /// SCHED_FIFO priority [1, 99] the paced thread asks for (platform/thread_scheduling.h); 0 = normal
+    /// scheduling. Never when free-running: a real-time thread that never sleeps would take a core.
+    int realTimePriority = 0;
 };
 
 class PacedRunner
@@ -56,6 +59,8 @@ public:
     /// Simulated time / wall time of the last (or current) run; 0 before the first step.
     [[nodiscard]] double achievedRealTimeFactor() const { return m_achievedFactor.load(); }
     [[nodiscard]] const PacedRunnerOptions &options() const { return m_options; }
+    /// Whether the thread of the current (or last) run got SCHED_FIFO, as the kernel reported it.
+    [[nodiscard]] bool realTime() const { return m_realTime.load(); }
 
 private:
     void run(StepFunction step);
@@ -69,6 +74,7 @@ private:
     std::atomic<std::int64_t> m_lostNanos{0};
     std::atomic<std::int64_t> m_maxLagNanos{0};
     std::atomic<double> m_achievedFactor{0.0};
+    std::atomic<bool> m_realTime{false};
 };
 
 } // namespace deltapick::rig
