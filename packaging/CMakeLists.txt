@@ -31,6 +31,8 @@ install(FILES udev/60-deltapick-serial.rules DESTINATION lib/udev/rules.d)
 
 # An example hardware configuration (the format of docs/configuration.md, every field at its default).
 install(FILES examples/hardware.json DESTINATION ${CMAKE_INSTALL_DATADIR}/deltapick/examples)
+# A pam_limits snippet that allows the motion thread's real-time priority (docs/hardware-guide.md).
+install(FILES examples/deltapick-realtime.conf DESTINATION ${CMAKE_INSTALL_DATADIR}/deltapick/examples)
 
 # The user and integrator documentation.
 install(FILES

@@ -56,6 +56,7 @@ required=(
   /usr/share/metainfo/org.deltapick.DeltaPick.metainfo.xml
   /usr/lib/udev/rules.d/60-deltapick-serial.rules
   /usr/share/deltapick/examples/hardware.json
+  /usr/share/deltapick/examples/deltapick-realtime.conf
   /usr/share/doc/deltapick/install.md
   /usr/share/doc/deltapick/hardware-guide.md
 )
