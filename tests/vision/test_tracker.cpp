@@ -188,6 +188,44 @@ private slots:
         QVERIFY(tracker.tracks().empty()); // purged once past the window
     }
 
+    void claimedPart_passingTheExit_staysClaimed_untilThePickEnds()
+    {
+        // Found reading the cell's bookkeeping (issue #9, while explaining why the ASan soak's rig placed
+        // more parts than the cell counted as picked): a pick near the window's end still carries its
+        // part when the part's prediction passes the exit. The claimed track was lost as
+        // "window_passed", the cell counted a miss, and the pick's own end found the track lost (and
+        // counted it picked as well) or already purged (and counted nothing).
+        TrackerParams p;
+        p.scale = 1e-5;
+        p.exitX = 0.6;
+        Tracker tracker(p);
+        int claimed = 0;
+        int lost = 0;
+        for (int f = 0; f < 200; ++f) {
+            const double counts = 1000.0 * f;
+            const double x = -0.3 + p.scale * counts;
+            std::vector<PartObservation> seen;
+            if (x < p.viewMaxX && claimed == 0) {
+                PartObservation o;
+                o.classIndex = 0;
+                o.position = {x, 0.0};
+                seen.push_back(o);
+            }
+            const TrackerEvents e = tracker.update(counts, f * p.framePeriod, seen);
+            lost += int(e.lost.size());
+            if (claimed == 0 && !tracker.available().empty()) {
+                claimed = tracker.available().front();
+                QVERIFY(tracker.claim(claimed));
+            }
+        }
+        QVERIFY(claimed != 0);
+        QCOMPARE(lost, 0); // predicted at 1.69 m by now, the exit is at 0.6 m
+        QCOMPARE(tracker.track(claimed)->state, TrackState::Claimed);
+        QVERIFY(tracker.markPicked(claimed));
+        tracker.update(200000.0, 200 * p.framePeriod, {});
+        QVERIFY(tracker.tracks().empty()); // picked and past the exit: purged
+    }
+
     void partMissedInView_isLost_thenReacquiredWithItsId()
     {
         TrackerParams p;

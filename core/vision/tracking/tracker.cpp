@@ -141,8 +141,10 @@ TrackerEvents Tracker::update(double counts, double time, const std::vector<Part
                 events.lost.push_back(t);
             }
         }
-        if ((t.state == TrackState::Confirmed || t.state == TrackState::Claimed || t.state == TrackState::Tentative)
-            && p.x() > m_params.exitX) {
+        // A claimed track is the robot's: its part is lifted off the belt and carried to a bin while the
+        // prediction runs on along the belt, so passing the exit says nothing about it. The cell ends
+        // every claim (markPicked / markPickFailed, or a new tracker after a fault or manual operation).
+        if ((t.state == TrackState::Confirmed || t.state == TrackState::Tentative) && p.x() > m_params.exitX) {
             t.state = TrackState::Lost;
             t.lostReason = LostReason::PassedPickWindow;
             events.lost.push_back(t);

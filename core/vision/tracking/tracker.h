@@ -10,8 +10,9 @@
 /// it back with its ID instead of starting a second track for the same part.
 ///
 /// Frames are expected in view between viewMinX and viewMaxX (belt x [m]); a track is only counted as
-/// missed while it is predicted there. Confirmed tracks that pass exitX unclaimed, and claimed ones that
-/// pass it unpicked, are lost (reported with the reason). Belt frame, metres, radians, seconds.
+/// missed while it is predicted there. Confirmed tracks that pass exitX unclaimed are lost (reported with
+/// the reason); a claimed one stays claimed until the cell marks it picked or failed, wherever its
+/// prediction is (the part is on the robot by then). Belt frame, metres, radians, seconds.
 
 #include "core/vision/localiser.h"
 #include "core/vision/tracking/conveyor_estimator.h"
