@@ -160,15 +160,24 @@ void CaptureWorker::run()
     double nextTick = steadyNow();
     while (!m_stopRequested) {
         if (!m_source->isOpen()) {
-            setState(everOpened ? State::Lost : State::Opening,
-                     everOpened ? QStringLiteral("camera lost, reconnecting: %1").arg(m_source->errorString())
-                                : QStringLiteral("opening %1").arg(m_source->description()));
+            // One Opening or Lost per outage: going back to Opening before every retry would make the
+            // state flap and announce a recovery that did not happen (the cell logs each one).
+            if (state() != State::Lost)
+                setState(everOpened ? State::Lost : State::Opening,
+                         everOpened ? QStringLiteral("camera lost, reconnecting: %1").arg(m_source->errorString())
+                                    : QStringLiteral("opening %1").arg(m_source->description()));
             if (!m_source->open()) {
                 if (lostSince == 0.0)
                     lostSince = steadyNow();
-                setState(State::Lost, QStringLiteral("camera not available: %1 (retrying every %2 s)")
-                                          .arg(m_source->errorString())
-                                          .arg(m_settings.retryInterval));
+                const QString message = QStringLiteral("camera not available: %1 (retrying every %2 s)")
+                                            .arg(m_source->errorString())
+                                            .arg(m_settings.retryInterval);
+                if (state() == State::Lost) {
+                    const std::lock_guard lock(m_stateMutex); // the same outage: a better message, no new signal
+                    m_message = message;
+                } else {
+                    setState(State::Lost, message);
+                }
                 if (!sleepFor(m_settings.retryInterval))
                     break;
                 continue;

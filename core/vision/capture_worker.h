@@ -79,6 +79,7 @@ public:
 
 signals:
     void frameReady(quint64 sequence);
+    /// The state changed (a failed retry of a lost camera is not a change: it stays Lost).
     void stateChanged(deltapick::vision::CaptureWorker::State state, const QString &message);
     /// A transient problem that does not change the state (one bad frame).
     void problem(const QString &message);

@@ -131,9 +131,15 @@ private slots:
         QSignalSpy spy(&worker, &CaptureWorker::stateChanged);
         worker.start();
         QTRY_COMPARE_WITH_TIMEOUT(worker.state(), CaptureWorker::State::Lost, 3000);
-        QVERIFY(worker.stateMessage().contains(QStringLiteral("retrying")));
-        QTest::qWait(200);
+        QTest::qWait(200); // four retries
         QVERIFY(worker.isRunning());
+        QCOMPARE(worker.state(), CaptureWorker::State::Lost);
+        QVERIFY2(worker.stateMessage().contains(QStringLiteral("retrying")), qPrintable(worker.stateMessage()));
+        // Opening once, then Lost for the whole outage: no flapping back to Opening before each retry
+        // (the cell took every Opening for a recovery and logged it).
+        QCOMPARE(spy.count(), 2);
+        QCOMPARE(spy.at(0).at(0).value<CaptureWorker::State>(), CaptureWorker::State::Opening);
+        QCOMPARE(spy.at(1).at(0).value<CaptureWorker::State>(), CaptureWorker::State::Lost);
         QCOMPARE(worker.frames().latestSequence(), std::uint64_t(0));
         worker.stop();
         QCOMPARE(worker.state(), CaptureWorker::State::Stopped);
