@@ -19,7 +19,7 @@ function(deltapick_add_test)
 endfunction()
 
 set(DELTAPICK_TEST_AREAS "" CACHE STRING "Build only these test areas (semicolon list; empty = all)")
-foreach(area kinematics motion config control drivebus rig integration ui bench io fuzz vision production rigcamera cell teach faults soak)
+foreach(area platform kinematics motion config control drivebus rig integration ui bench io fuzz vision production rigcamera cell teach faults soak)
   if(area STREQUAL "ui" AND NOT DELTAPICK_BUILD_GUI)
     continue()
   endif()

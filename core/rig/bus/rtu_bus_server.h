@@ -18,6 +18,7 @@
 #include "core/modbus/rtu_frame_assembler.h"
 #include "core/modbus/slave_device.h"
 #include "core/modbus/wire_timing.h"
+#include "core/platform/priority_inheritance_mutex.h"
 #include "core/rig/bus/bus_faults.h"
 #include "core/rig/bus/pseudo_terminal.h"
 #include "core/rig/bus/serial_transaction_queue.h"
@@ -125,7 +126,9 @@ private:
     PseudoTerminal m_pty;
     std::map<std::uint8_t, std::shared_ptr<modbus::SlaveDevice>> m_devices;
 
-    mutable std::mutex m_mutex; ///< guards m_config.faults, m_config.responseLatency, m_stats, m_random
+    /// Guards m_config.faults, m_config.responseLatency, m_stats, m_random; priority-inheriting, as the bus
+    /// thread runs real-time and fault injection and statistics come from normal threads.
+    mutable platform::PriorityInheritanceMutex m_mutex;
     Statistics m_stats;
     FaultRandom m_random;
 

@@ -13,4 +13,4 @@ deltapick_add_core_library(rig_drive
     simulated_kinco_drive.h simulated_kinco_drive.cpp simulated_kinco_drive_registers.cpp
     single_joint_plant.h single_joint_plant.cpp
     drive_bench.h drive_bench.cpp
-  LINKS deltapick::modbus deltapick::drives Threads::Threads)
+  LINKS deltapick::modbus deltapick::drives deltapick::platform Threads::Threads)

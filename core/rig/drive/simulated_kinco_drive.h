@@ -21,10 +21,12 @@
 /// Thread-safety: every public member may be called from any thread. One mutex guards the whole
 /// drive state; update() (plant thread, 1 kHz) and handleRequestPdu() (bus thread, one transaction)
 /// each hold it for a few microseconds, so a multi-register write is applied atomically between two
-/// control steps, as in a real drive.
+/// control steps, as in a real drive. The mutex inherits priority: the plant and bus threads run
+/// real-time, snapshot() readers (camera, ground truth) may not.
 
 #include "core/drives/ds402.h"
 #include "core/drives/kinco_registers.h"
+#include "core/platform/priority_inheritance_mutex.h"
 #include "core/modbus/register_server.h"
 #include "core/modbus/slave_device.h"
 #include "core/rig/drive/drive_alarms.h"
@@ -143,7 +145,7 @@ private:
     const double m_twoPiOverRes;  ///< motor rad per increment
     const double m_currentUnitsPerAmp;
 
-    mutable std::mutex m_mutex;
+    mutable platform::PriorityInheritanceMutex m_mutex;
     Ds402StateMachine m_stateMachine;
     SpeedLoop m_speedLoop;
     VelocityRamp m_ramp;
