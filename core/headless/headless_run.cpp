@@ -183,8 +183,9 @@ HeadlessReport runHeadless(const HeadlessOptions &o, QTextStream &out)
         // Ground truth: which physical part is at the touch point at touchdown?
         double best = 1e9;
         std::uint64_t id = 0;
-        const double dt = c.touchdownAt - vision::steadyNow();
-        rig->withCell([&](rig::CellWorld &w) {
+        double dt = 0.0;
+        rig->observeCell([&](const rig::CellWorld &w, double worldTime) {
+            dt = c.touchdownAt - worldTime; // the world may be behind the clock (VirtualRig::observeCell)
             const auto &belt = w.conveyor().geometry();
             const Eigen::Vector3d v(std::cos(belt.yaw) * w.conveyor().speed(), std::sin(belt.yaw) * w.conveyor().speed(), 0.0);
             for (const rig::Part &p : w.parts().parts()) {

@@ -119,6 +119,32 @@ private slots:
         QVERIFY2(calls.load() >= int(0.9 * wall / 1e-3), qPrintable(QStringLiteral("%1 steps in %2 s").arg(calls.load()).arg(wall)));
     }
 
+    void stepDue_fallsBehindTheClockWhileCatchingUp_andKeepsThePeriod()
+    {
+        // What a step's result stands for (VirtualRig::observeCell): right after a 100 ms hold-off the
+        // steps run back to back, each still due one period after the last, so "now" is 100 ms ahead of
+        // the world. An observer that extrapolated from now would misplace everything on the belt.
+        rig::PacedRunner runner(rig::PacedRunnerOptions{1e-3, 1.0, false, 250});
+        std::atomic<int> calls{0};
+        double due50 = 0, due51 = 0, behind51 = 0;
+        const auto steady = [] { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); };
+        QVERIFY(runner.start([&] {
+            const int n = ++calls;
+            if (n == 50) {
+                due50 = runner.stepDue();
+                std::this_thread::sleep_for(100ms);
+            } else if (n == 51) {
+                due51 = runner.stepDue();
+                behind51 = steady() - due51;
+            }
+            return n < 60;
+        }));
+        QTRY_VERIFY_WITH_TIMEOUT(!runner.running(), 5000);
+        runner.stop();
+        QVERIFY2(std::abs(due51 - due50 - 1e-3) < 1e-6, qPrintable(QStringLiteral("%1 s apart").arg(due51 - due50)));
+        QVERIFY2(behind51 >= 0.095, qPrintable(QStringLiteral("behind by %1 s").arg(behind51)));
+    }
+
     void heldOffPastTheBound_losesThatTime()
     {
         // Only 10 steps of catch-up allowed: the 100 ms hold is an overrun and ~90 ms of it are lost

@@ -9,6 +9,7 @@
 #endif
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <stdexcept>
 
@@ -139,8 +140,8 @@ bool VirtualRig::start(std::string *why, bool threaded)
         if (std::isfinite(m_config.maxCatchUp) && m_config.maxCatchUp > 0.0 && m_config.step > 0.0)
             options.maxCatchUpSteps = int(std::clamp(std::lround(m_config.maxCatchUp / m_config.step), 1L, 100000L));
         m_runner = std::make_unique<PacedRunner>(options);
-        m_runner->start([this] {
-            plantStep();
+        m_runner->start([this, runner = m_runner.get()] {
+            plantStep(runner->stepDue());
             return true;
         });
     }
@@ -171,14 +172,24 @@ bool VirtualRig::running() const
     return m_runner && m_runner->running();
 }
 
-void VirtualRig::step()
+namespace {
+
+double steadySeconds()
 {
-    plantStep();
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
-void VirtualRig::plantStep()
+} // namespace
+
+void VirtualRig::step()
+{
+    plantStep(steadySeconds());
+}
+
+void VirtualRig::plantStep(double worldTime)
 {
     std::lock_guard lock(m_mutex);
+    m_worldTime = worldTime;
     const double h = m_mechanism->stepSize();
     const MechanismState &s = m_mechanism->groundTruth();
     JointTorque tau = JointTorque::Zero();
@@ -305,6 +316,13 @@ void VirtualRig::withCell(const std::function<void(CellWorld &)> &fn)
     std::lock_guard lock(m_mutex);
     if (m_cell)
         fn(*m_cell);
+}
+
+void VirtualRig::observeCell(const std::function<void(const CellWorld &, double worldTime)> &fn) const
+{
+    std::lock_guard lock(m_mutex);
+    if (m_cell)
+        fn(*m_cell, m_steps > 0 ? m_worldTime : steadySeconds());
 }
 
 double VirtualRig::achievedRealTimeFactor() const

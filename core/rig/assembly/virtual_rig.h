@@ -16,6 +16,7 @@
 
 #include "core/drivebus/bus_config.h"
 #include "core/kinematics/delta_kinematics.h"
+#include "core/platform/priority_inheritance_mutex.h"
 #include "core/rig/bus/bus_topology.h"
 #include "core/rig/bus/modbus_tcp_server.h"
 #include "core/rig/bus/rtu_bus_server.h"
@@ -130,6 +131,12 @@ public:
     [[nodiscard]] RigGroundTruth groundTruth() const;
     /// Runs `fn` on the cell under the rig's lock (IO board bridge, camera, tests).
     void withCell(const std::function<void(CellWorld &)> &fn);
+    /// Reads the cell under the rig's lock together with the steady-clock time [s] its state stands for
+    /// (vision::steadyNow()'s clock). That is the wall clock to within a step, but behind it while the
+    /// plant thread catches up after the host held it off: an observer that wants the world at time t
+    /// (the rendered camera at mid-exposure, a benchmark's ground truth) extrapolates from this time,
+    /// not from "now", or it sees the belt that much too far upstream.
+    void observeCell(const std::function<void(const CellWorld &, double worldTime)> &fn) const;
     [[nodiscard]] double achievedRealTimeFactor() const;
     [[nodiscard]] std::uint64_t overruns() const;
     /// [s] the world has fallen behind the wall clock (the overruns' total; PacedRunner::lostTime()).
@@ -159,7 +166,7 @@ public:
     [[nodiscard]] std::vector<RtuBusServer::Statistics> busStatistics() const;
 
 private:
-    void plantStep();
+    void plantStep(double worldTime);
     [[nodiscard]] RtuBusServer *busOfJoint(int joint) const;
 
     VirtualRigConfig m_config;
@@ -176,8 +183,11 @@ private:
     std::unique_ptr<PacedRunner> m_runner;
     struct IoBoardWiring;
     std::unique_ptr<IoBoardWiring> m_io;
-    mutable std::mutex m_mutex; ///< plant state: mechanism, cell (drives lock themselves)
+    /// Plant state: mechanism, cell (drives lock themselves). Priority-inheriting: the real-time plant
+    /// thread waits on it while normal threads (the rendered camera, ground truth) hold it.
+    mutable platform::PriorityInheritanceMutex m_mutex;
     std::uint64_t m_steps = 0;
+    double m_worldTime = 0.0; ///< steady-clock time the plant state stands for (m_mutex)
     bool m_started = false;
 };
 

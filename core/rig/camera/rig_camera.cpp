@@ -75,8 +75,11 @@ std::unique_ptr<vision::RenderedCamera> makeRigCamera(VirtualRig &rig, const Rig
     VirtualRig *source = &rig;
     vision::SceneProvider provider = [source, style, timeFactor](double time) {
         vision::RenderScene scene;
-        source->withCell([&](CellWorld &cell) {
-            const double ahead = (time - vision::steadyNow()) * timeFactor;
+        // From the time the world's state stands for, not from now: while the plant thread catches up
+        // after a hold-off the world is behind the wall clock, and the frame (stamped with the encoder
+        // position at `time`) would show the parts that far upstream.
+        source->observeCell([&](const CellWorld &cell, double worldTime) {
+            const double ahead = (time - worldTime) * timeFactor;
             scene = sceneFromCell(cell, style, ahead);
         });
         return scene;

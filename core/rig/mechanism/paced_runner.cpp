@@ -58,6 +58,7 @@ bool PacedRunner::start(StepFunction step)
     m_maxLagNanos = 0;
     m_achievedFactor = 0.0;
     m_realTime = false;
+    m_dueNanos = nowNanos();
     m_running = true;
     m_thread = std::thread(&PacedRunner::run, this, std::move(step));
     return true;
@@ -96,7 +97,10 @@ void PacedRunner::run(StepFunction step)
                 scheduleStart = now;
                 scheduled = 0;
             }
+            m_dueNanos.store(scheduleStart + std::int64_t(scheduled) * wallPeriod, std::memory_order_relaxed);
             ++scheduled;
+        } else {
+            m_dueNanos.store(nowNanos(), std::memory_order_relaxed);
         }
         const bool more = step();
         ++done;

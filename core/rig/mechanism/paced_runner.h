@@ -59,6 +59,11 @@ public:
     /// Simulated time / wall time of the last (or current) run; 0 before the first step.
     [[nodiscard]] double achievedRealTimeFactor() const { return m_achievedFactor.load(); }
     [[nodiscard]] const PacedRunnerOptions &options() const { return m_options; }
+    /// The steady-clock time [s] (CLOCK_MONOTONIC, std::chrono::steady_clock) at which the step being run,
+    /// or the last one, was due: the wall time its result stands for, to within one step. Behind the
+    /// clock while the runner catches up after a hold-off. For the step function to read (free-running:
+    /// the time the step began).
+    [[nodiscard]] double stepDue() const { return double(m_dueNanos.load()) * 1e-9; }
     /// Whether the thread of the current (or last) run got SCHED_FIFO, as the kernel reported it.
     [[nodiscard]] bool realTime() const { return m_realTime.load(); }
 
@@ -74,6 +79,7 @@ private:
     std::atomic<std::int64_t> m_lostNanos{0};
     std::atomic<std::int64_t> m_maxLagNanos{0};
     std::atomic<double> m_achievedFactor{0.0};
+    std::atomic<std::int64_t> m_dueNanos{0};
     std::atomic<bool> m_realTime{false};
 };
 
