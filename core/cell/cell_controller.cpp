@@ -485,7 +485,9 @@ void CellController::onStatus(const io::IoStatus &status)
     if (!m_active)
         return;
     const double now = status.receivedAt;
+    m_active->lastReportAt = now;
     if (now >= m_active->touchdownAt + m_config.confirmDelay && now <= m_active->arrivalAt) {
+        ++m_active->reportsInWindow;
         if (status.vacuumPresent)
             m_active->vacuumSeen = true;
         else if (m_active->vacuumSeen && now > m_active->liftOffAt)

@@ -156,6 +156,8 @@ private:
         QString bin;
         bool vacuumSeen = false;
         bool vacuumLost = false;
+        int reportsInWindow = 0;    ///< IO status reports received between touchdown + confirmDelay and arrival
+        double lastReportAt = 0.0;  ///< when the last IO status report arrived (steady clock)
     };
     enum class Motion { None, Pick, Move, Manual };
 
@@ -176,7 +178,7 @@ private:
     /// predicted (then the next one is tried).
     bool planPick(int trackId, double now);
     /// The plan is back: command it if it is still wanted and in time.
-    void onPlanned(int trackId, double now, double startAt, const PickRequest &request, const PickPlan &plan, double planned,
+    void onPlanned(int trackId, double now, double exposure, double startAt, const PickRequest &request, const PickPlan &plan, double planned,
                    std::uint64_t generation);
     void finishPick(bool motionCompleted, const QString &why);
     void decide(const vision::Track &track, bool picked, const QString &reason, double cycleTime, double latency,

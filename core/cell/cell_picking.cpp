@@ -122,17 +122,18 @@ bool CellController::planPick(int trackId, double now)
     // cell does. It runs on the planning thread; onPlanned() takes the result back here.
     m_planning = true;
     const std::uint64_t generation = m_pickGeneration;
-    m_planPool.start([this, trackId, now, startAt, request, generation] {
+    const double exposure = m_lastExposure; // the frame this pick is planned on (newer ones arrive meanwhile)
+    m_planPool.start([this, trackId, now, exposure, startAt, request, generation] {
         PickPlan plan = m_planner.plan(request);
         const double planned = vision::steadyNow();
-        QMetaObject::invokeMethod(this, [this, trackId, now, startAt, request, generation, planned, plan = std::move(plan)] {
-            onPlanned(trackId, now, startAt, request, plan, planned, generation);
+        QMetaObject::invokeMethod(this, [this, trackId, now, exposure, startAt, request, generation, planned, plan = std::move(plan)] {
+            onPlanned(trackId, now, exposure, startAt, request, plan, planned, generation);
         }, Qt::QueuedConnection);
     });
     return true;
 }
 
-void CellController::onPlanned(int trackId, double now, double startAt, const PickRequest &request, const PickPlan &plan,
+void CellController::onPlanned(int trackId, double now, double exposure, double startAt, const PickRequest &request, const PickPlan &plan,
                                double planned, std::uint64_t generation)
 {
     m_planning = false;
@@ -195,7 +196,10 @@ void CellController::onPlanned(int trackId, double now, double startAt, const Pi
     pick.liftOffAt = startAt + times.liftOff;
     pick.arrivalAt = startAt + times.arrival;
     pick.endAt = startAt + times.end;
-    pick.latency = m_lastExposure > 0.0 ? now - m_lastExposure : std::nan("");
+    // Camera → command: from the mid-exposure of the newest frame the plan used to this command, planning
+    // included. (It was the request time minus the newest frame at the command: negative whenever a frame
+    // arrived while planning took longer than a frame period, and the database refused the part's record.)
+    pick.latency = exposure > 0.0 ? vision::steadyNow() - exposure : std::nan("");
     pick.bin = bin.name;
     m_active = pick;
     m_motion = Motion::Pick;
@@ -270,6 +274,10 @@ void CellController::finishPick(bool motionCompleted, const QString &why)
     }
     m_tracker.markPickFailed(pick.trackId);
     const QString reason = pick.vacuumSeen ? QStringLiteral("dropped") : QStringLiteral("pick_failed");
+    qCDebug(lcCell, "part %d %s: %d IO reports between touchdown + %.0f ms and arrival (%.0f ms), the last %.0f ms after touchdown; "
+                    "motion ended %.0f ms after the planned end",
+            pick.trackId, qPrintable(reason), pick.reportsInWindow, m_config.confirmDelay * 1e3, (pick.arrivalAt - pick.touchdownAt) * 1e3,
+            (pick.lastReportAt - pick.touchdownAt) * 1e3, (now - pick.endAt) * 1e3);
     if (track)
         decide(*track, false, reason, std::nan(""), pick.latency, pick.bin, false);
     if (++m_consecutiveFailures >= m_config.maxConsecutivePickFailures)

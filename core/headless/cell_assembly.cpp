@@ -78,7 +78,7 @@ void CellAssembly::recordToDatabase()
 {
     auto *db = m_db.get();
     const qint64 run = m_runId;
-    connect(m_cell.get(), &cell::CellController::partDecided, this, [db, run](const cell::PartEvent &e) {
+    connect(m_cell.get(), &cell::CellController::partDecided, this, [this, db, run](const cell::PartEvent &e) {
         production::PartRecord r;
         r.runId = run;
         r.trackId = e.trackId;
@@ -90,7 +90,13 @@ void CellAssembly::recordToDatabase()
         r.cycleTime = e.cycleTime;
         r.latency = e.latency;
         r.bin = e.bin;
-        db->recordPart(r);
+        // A record the database refuses (a field out of range) is lost: say so, never silently. A
+        // failing write (full disk) has already raised its alarm through the error handler.
+        if (!db->recordPart(r) && db->healthy())
+            QMetaObject::invokeMethod(this, [this, message = db->lastError()] {
+                if (m_cell)
+                    emit m_cell->alarm(QStringLiteral("database"), QStringLiteral("warning"), message);
+            }, Qt::QueuedConnection);
     });
     connect(m_cell.get(), &cell::CellController::alarm, this, [db, run](const QString &source, const QString &severity, const QString &message) {
         db->recordAlarm(run, unixTime(vision::steadyNow()), severity, source, message);

@@ -93,13 +93,16 @@ private slots:
     /// loaded or slow PC; an ASan build on two cores took ~150 ms), every trajectory reached the motion
     /// thread after its start and was refused: the cell picked nothing. The final check sampled 1000 times
     /// finer makes planning that slow here; the lead now follows the measured planning time.
+    /// That is 0.2 s a plan on one 2-core VM and 0.9 s on another (a 5× slower libm): parts come every
+    /// 3.3 s, so that the slower one, one plan at a time, can keep up too (at one every 2 s it let 3 of 8
+    /// pass the window).
     void slowPlanning_widensTheLead_andDoesNotDelayTheValve()
     {
         QTemporaryDir dir;
         headless::HeadlessOptions o;
         o.cell.parts = 8;
         o.cell.beltSpeed = 0.10;
-        o.cell.partRate = 0.5;
+        o.cell.partRate = 0.3;
         o.cell.seed = 9;
         o.cell.tuneCell = [](cell::CellConfig &c) { c.planner.checkStep /= 1000.0; };
         const auto r = run(o, dir.path());
@@ -116,6 +119,12 @@ private slots:
         QVERIFY2(r.picked >= 6, qPrintable(summary));
         QVERIFY2(failed == 0, qPrintable(summary));
         QVERIFY2(aborted <= 1, qPrintable(summary));
+        // Camera → command latency includes the slow planning; it was negative (a frame that arrived
+        // while planning was taken for the plan's), and the database refused those parts' records.
+        QVERIFY2(r.json.value(QStringLiteral("command_latency_p50_ms")).toDouble() > 0.0, qPrintable(summary));
+        production::ProductionDb db;
+        QVERIFY(db.open(dir.path() + QStringLiteral("/production.sqlite")));
+        QCOMPARE(std::uint64_t(db.statistics(0).parts), r.picked + r.missed);
     }
 };
 
