@@ -69,6 +69,22 @@ private slots:
             }
             rig.stop();
         }
+        if (rig::VirtualRig::hasIoBoard()) {
+            // With the cell and its IO board: the board's simulator thread counts too.
+            rig::VirtualRigConfig withBoard = config;
+            withBoard.withCell = true;
+            withBoard.withIoBoard = true;
+            rig::VirtualRig rig(withBoard);
+            std::string why;
+            QVERIFY2(rig.start(&why), why.c_str());
+            if (allowed) {
+                QTRY_VERIFY(rig.realTime());
+            } else {
+                QTest::qWait(200);
+                QVERIFY(!rig.realTime());
+            }
+            rig.stop();
+        }
         config.freeRunning = true;
         rig::VirtualRig rig(config);
         std::string why;

@@ -4,6 +4,7 @@
 
 #include "io_sim_fixture.h"
 #include "raw_board_client.h"
+#include "realtime_probe.h"
 
 #include "core/io/io_protocol.h"
 
@@ -151,6 +152,26 @@ private slots:
         QVERIFY(iosim::waitForResult(results, QStringLiteral("CLEAR")).ok);
         QTRY_VERIFY_WITH_TIMEOUT(!rig.driver->status().tripped, iosim::kEventTimeoutMs);
         QCOMPARE(rig.board->conveyorDuty(), 0.0); // clearing never restarts the belt by itself
+    }
+
+    /// The simulator thread stands for the board's own MCU: asked for, it runs under SCHED_FIFO where
+    /// this process may have it (issue #9; it was left at normal priority beside the real-time plant).
+    void simulatorThread_runsUnderSchedFifo_whereAllowed()
+    {
+        const bool allowed = test::realTimeAllowed(40);
+        for (const int priority : {40, 0}) {
+            rig::SimulatedIoBoardOptions options = iosim::boardOptions();
+            options.realTimePriority = priority;
+            rig::SimulatedIoBoard board(options);
+            QVERIFY(iosim::startBoard(board));
+            if (priority != 0 && allowed) {
+                QTRY_VERIFY(board.realTime());
+            } else {
+                QTest::qWait(100);
+                QVERIFY(!board.realTime());
+            }
+            board.stop();
+        }
     }
 
     /// Damaged frames reach the real firmware through the pty: each is NAKed and none moves a pin.

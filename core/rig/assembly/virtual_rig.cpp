@@ -105,6 +105,7 @@ bool VirtualRig::start(std::string *why, bool threaded)
             SimulatedIoBoardOptions io;
             io.outputFullScale = m_config.cell.conveyor.setPointFullScale;
             io.portPath = m_config.ioBoardPortPath;
+            io.realTimePriority = m_config.freeRunning ? 0 : m_config.realTimePriority;
             m_io = std::make_unique<IoBoardWiring>();
             m_io->board = std::make_unique<SimulatedIoBoard>(io);
             std::string ioError;
@@ -250,6 +251,10 @@ bool VirtualRig::realTime() const
 {
     if (!m_runner || !m_runner->realTime() || m_buses.empty())
         return false;
+#if DELTAPICK_HAVE_IO_BOARD
+    if (m_io && m_io->board && !m_io->board->realTime())
+        return false;
+#endif
     return std::all_of(m_buses.begin(), m_buses.end(), [](const auto &bus) { return bus->realTime(); });
 }
 

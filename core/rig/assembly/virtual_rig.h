@@ -122,8 +122,8 @@ public:
     /// The drive-bus configuration that connects DeltaPick's controller to this rig's buses.
     [[nodiscard]] QVector<drivebus::DriveBusConfig> driveBusConfigs(int timeoutMs = 30) const;
     [[nodiscard]] int encoderResolution() const;
-    /// Whether the plant thread and every bus thread got SCHED_FIFO (each sets it as it starts; false
-    /// before start() and without a plant thread).
+    /// Whether the plant thread, every bus thread and the IO board's simulator thread got SCHED_FIFO
+    /// (each sets it as it starts; false before start() and without a plant thread).
     [[nodiscard]] bool realTime() const;
     [[nodiscard]] double gearRatio() const;
     [[nodiscard]] kinematics::Pose initialPose() const { return m_initialPose; }

@@ -15,7 +15,7 @@ deltapick_add_core_library(rig_ioboard
     pty_endpoint.h pty_endpoint.cpp
     uart_bridge.h uart_bridge.cpp
     simulated_io_board.h simulated_io_board.cpp
-  LINKS Threads::Threads)
+  LINKS deltapick::platform Threads::Threads)
 # libsimavr's headers include each other by bare name; as SYSTEM headers their C idioms do not
 # trip our warning flags. They stay private: the public header hides simavr behind a pimpl.
 target_include_directories(deltapick_rig_ioboard SYSTEM PRIVATE ${DELTAPICK_SIMAVR_INCLUDE_DIR})

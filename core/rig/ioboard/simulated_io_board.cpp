@@ -1,5 +1,6 @@
 #include "core/rig/ioboard/simulated_io_board.h"
 
+#include "core/platform/thread_scheduling.h"
 #include "core/rig/ioboard/io_board_pins.h"
 #include "core/rig/ioboard/pwm_decoder.h"
 #include "core/rig/ioboard/quadrature_generator.h"
@@ -129,6 +130,7 @@ struct SimulatedIoBoard::Impl
     std::thread thread;
     std::atomic<bool> stopRequested{false};
     std::atomic<bool> isRunning{false};
+    std::atomic<bool> realTime{false};
     std::atomic<bool> requestPending{false};
     mutable std::mutex mutex; // guards the requests and the path strings below
     bool requestReset = false;
@@ -435,6 +437,8 @@ void SimulatedIoBoard::Impl::holdStep()
 
 void SimulatedIoBoard::Impl::run()
 {
+    if (options.realTimePriority != 0)
+        realTime = platform::requestRealTimeScheduling(options.realTimePriority).realTime;
     release(pins::kPorf);
     while (!stopRequested.load(std::memory_order_relaxed)) {
         if (requestPending.load(std::memory_order_relaxed) || inputsDirty.load(std::memory_order_relaxed))
@@ -586,6 +590,11 @@ void SimulatedIoBoard::stop()
 bool SimulatedIoBoard::running() const
 {
     return m_impl->isRunning;
+}
+
+bool SimulatedIoBoard::realTime() const
+{
+    return m_impl->realTime;
 }
 
 std::string SimulatedIoBoard::portPath() const

@@ -49,6 +49,10 @@ struct SimulatedIoBoardOptions
     double realTimeFactor = 1.0;
     /// Spacing of generated encoder edges, i.e. 1 / maximum edge rate [s].
     double encoderEdgeInterval = 25.0e-6;
+    /// SCHED_FIFO priority [1, 99] the simulator thread asks for (platform/thread_scheduling.h); 0 =
+    /// normal scheduling. It stands for the board's own MCU, which no load on the PC holds off; it
+    /// sleeps between its 1 ms ticks (about 2 % of a core).
+    int realTimePriority = 0;
 };
 
 class SimulatedIoBoard
@@ -82,6 +86,8 @@ public:
     /// Stops the MCU thread and removes the port. Bounded: returns within a few ms.
     void stop();
     [[nodiscard]] bool running() const;
+    /// Whether the simulator thread got SCHED_FIFO, as the kernel reported it (false before start()).
+    [[nodiscard]] bool realTime() const;
 
     /// The path to open (stable across unplug/replug).
     [[nodiscard]] std::string portPath() const;
