@@ -51,47 +51,34 @@ private slots:
 
     void rigThreads_runUnderSchedFifo_whereAllowed_neverFreeRunning()
     {
-        // The plant and the drives' buses stand for hardware with processors of its own: no load on the
-        // PC may hold them off (issue #9). A free-running rig never sleeps and stays at normal priority.
+        // The plant, the drives' buses and the IO board stand for hardware with processors of its own: no
+        // load on the PC may hold them off (issue #9). A free-running rig never sleeps and stays at normal
+        // priority.
         const bool allowed = test::realTimeAllowed(40);
-        rig::VirtualRigConfig config;
-        config.withCell = false;
-        QCOMPARE(config.realTimePriority, 40);
-        {
+        const auto runs = [](const rig::VirtualRigConfig &config, bool realTime) {
             rig::VirtualRig rig(config);
             std::string why;
             QVERIFY2(rig.start(&why), why.c_str());
-            if (allowed) {
+            if (realTime) {
                 QTRY_VERIFY(rig.realTime());
             } else {
                 QTest::qWait(200);
                 QVERIFY(!rig.realTime());
             }
             rig.stop();
-        }
+        };
+        rig::VirtualRigConfig config;
+        config.withCell = false;
+        QCOMPARE(config.realTimePriority, 40);
+        runs(config, allowed);
         if (rig::VirtualRig::hasIoBoard()) {
-            // With the cell and its IO board: the board's simulator thread counts too.
-            rig::VirtualRigConfig withBoard = config;
+            rig::VirtualRigConfig withBoard = config; // the board's simulator thread counts too
             withBoard.withCell = true;
             withBoard.withIoBoard = true;
-            rig::VirtualRig rig(withBoard);
-            std::string why;
-            QVERIFY2(rig.start(&why), why.c_str());
-            if (allowed) {
-                QTRY_VERIFY(rig.realTime());
-            } else {
-                QTest::qWait(200);
-                QVERIFY(!rig.realTime());
-            }
-            rig.stop();
+            runs(withBoard, allowed);
         }
         config.freeRunning = true;
-        rig::VirtualRig rig(config);
-        std::string why;
-        QVERIFY2(rig.start(&why), why.c_str());
-        QTest::qWait(200);
-        QVERIFY(!rig.realTime());
-        rig.stop();
+        runs(config, false);
     }
 };
 
