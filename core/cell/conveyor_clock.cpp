@@ -4,18 +4,28 @@
 
 namespace deltapick::cell {
 
+namespace {
+
+// Two status lines cannot arrive closer than one line's wire time (~5 ms at 115200 Bd): reports read
+// closer together than this had waited in the port's buffer for a stalled reader.
+constexpr double kBufferedSpacing = 0.002;
+
+} // namespace
+
 ConveyorClock::ConveyorClock(double latchDelay, double window) : m_latchDelay(latchDelay), m_window(window > 0.0 ? window : 0.3) {}
 
 void ConveyorClock::addReport(double receivedAt, std::int32_t count)
 {
     std::lock_guard lock(m_mutex);
     const double t = receivedAt - m_latchDelay;
+    bool buffered = false;
     if (m_has && m_rebase) {
         m_rebase = false;
         m_points.clear();
     } else if (m_has) {
-        if (t <= m_lastTime)
+        if (t < m_lastTime)
             return; // out of order
+        buffered = t - m_lastTime < kBufferedSpacing;
         // Two's-complement difference: correct across the ±2^31 wrap.
         const auto delta = static_cast<std::int32_t>(static_cast<std::uint32_t>(count) - static_cast<std::uint32_t>(m_last));
         m_unwrapped += delta;
@@ -27,7 +37,12 @@ void ConveyorClock::addReport(double receivedAt, std::int32_t count)
     m_has = true;
     if (m_points.empty())
         m_origin = t;
-    m_points.emplace_back(t - m_origin, double(m_unwrapped));
+    // Of a burst only the last report is fresh: it replaces the ones read just before it, whose time
+    // stamps are late by however long they waited (a stalled reader made them skew the speed by 25 %).
+    if (buffered && !m_points.empty())
+        m_points.back() = {t - m_origin, double(m_unwrapped)};
+    else
+        m_points.emplace_back(t - m_origin, double(m_unwrapped));
     while (m_points.size() > 2 && m_points.back().first - m_points.front().first > m_window)
         m_points.pop_front();
 }

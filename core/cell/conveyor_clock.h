@@ -10,6 +10,8 @@
 /// extrapolates it over half a second misses by millimetres. The clock therefore fits a straight line
 /// (least squares) through the reports of the last `window` seconds: its slope is the speed, its value
 /// the position. A window of 0.3 s follows the belt's own speed changes (τ ≈ 0.15 s) with little lag.
+/// Reports read less than 2 ms apart (closer than a line's wire time) waited in the port's buffer for a
+/// stalled reader: only the last of such a burst enters the fit, the others' stamps are late.
 /// Thread-safe.
 
 #include <cstdint>

@@ -60,6 +60,30 @@ private slots:
         }
     }
 
+    void reportsReadInABurst_afterAStalledReader_doNotSkewTheSpeed()
+    {
+        // Seen in the ASan soak (session 9): the PC's reader stalled ~120 ms, then parsed the six reports
+        // that had waited in the port's buffer within a millisecond. Stamped on reading, they made the
+        // fitted speed 7 588 instead of 6 000 counts/s, and a pick planned then missed its part by 32 mm.
+        // Only the last of a burst is fresh; the others must not enter the fit as if latched then.
+        ConveyorClock c(0.005, 0.3);
+        const auto latched = [](int k) { return 5.0 + 0.02 * k; };
+        const auto count = [](int k) { return static_cast<std::int32_t>(120 * k); };
+        int k = 0;
+        for (; k < 30; ++k)
+            c.addReport(latched(k) + 0.005, count(k));
+        const double readAt = latched(k + 5) + 0.0055; // reports k .. k+5 wait for the reader
+        for (int b = 0; b <= 5; ++b, ++k)
+            c.addReport(readAt + 0.0001 * b, count(k));
+        QVERIFY2(std::abs(c.speed() - 6000.0) < 120.0, qPrintable(QStringLiteral("%1 counts/s").arg(c.speed())));
+        const double t = latched(k - 1) + 0.01;
+        QVERIFY2(std::abs(c.countsAt(t) - 6000.0 * (t - 5.0)) < 30.0,
+                 qPrintable(QStringLiteral("%1 counts, belt at %2").arg(c.countsAt(t)).arg(6000.0 * (t - 5.0))));
+        for (; k < 45; ++k) // and the clock carries on normally
+            c.addReport(latched(k) + 0.005, count(k));
+        QVERIFY2(std::abs(c.speed() - 6000.0) < 20.0, qPrintable(QStringLiteral("%1 counts/s").arg(c.speed())));
+    }
+
     void boardReset_countsContinueWithoutAJump()
     {
         ConveyorClock c(0.0, 1.0);
