@@ -274,10 +274,12 @@ void CellController::finishPick(bool motionCompleted, const QString &why)
     }
     m_tracker.markPickFailed(pick.trackId);
     const QString reason = pick.vacuumSeen ? QStringLiteral("dropped") : QStringLiteral("pick_failed");
-    qCDebug(lcCell, "part %d %s: %d IO reports between touchdown + %.0f ms and arrival (%.0f ms), the last %.0f ms after touchdown; "
+    qCDebug(lcCell, "part %d %s: %d IO reports between touchdown + %.0f ms and arrival (%.0f ms), the last %s; "
                     "motion ended %.0f ms after the planned end",
             pick.trackId, qPrintable(reason), pick.reportsInWindow, m_config.confirmDelay * 1e3, (pick.arrivalAt - pick.touchdownAt) * 1e3,
-            (pick.lastReportAt - pick.touchdownAt) * 1e3, (now - pick.endAt) * 1e3);
+            pick.lastReportAt > 0.0 ? qPrintable(QStringLiteral("%1 ms after touchdown").arg((pick.lastReportAt - pick.touchdownAt) * 1e3, 0, 'f', 0))
+                                    : "none during the pick",
+            (now - pick.endAt) * 1e3);
     if (track)
         decide(*track, false, reason, std::nan(""), pick.latency, pick.bin, false);
     if (++m_consecutiveFailures >= m_config.maxConsecutivePickFailures)

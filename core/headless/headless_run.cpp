@@ -390,7 +390,7 @@ HeadlessReport runHeadless(const HeadlessOptions &o, QTextStream &out)
     out << QStringLiteral("  touchdown error x-y p50 / p99       %1 / %2 mm, |z| p99 %3 mm (ground truth)\n").arg(1e3 * nanToZero(txy50), 0, 'f', 2).arg(1e3 * nanToZero(txy99), 0, 'f', 2).arg(1e3 * nanToZero(tz99), 0, 'f', 2);
     out << QStringLiteral("  picks per minute                    %1\n").arg(nanToZero(st.picksPerMinute), 0, 'f', 1);
     out << QStringLiteral("  cycle time p50 / p95                %1 / %2 s\n").arg(nanToZero(st.cycleP50), 0, 'f', 3).arg(nanToZero(st.cycleP95), 0, 'f', 3);
-    out << QStringLiteral("  camera -> command p50 / p99         %1 / %2 ms (age of the newest frame at a pick command)\n").arg(1e3 * nanToZero(st.latencyP50), 0, 'f', 1).arg(1e3 * nanToZero(st.latencyP99), 0, 'f', 1);
+    out << QStringLiteral("  camera -> command p50 / p99         %1 / %2 ms (age of the frame a pick was planned on, at its command)\n").arg(1e3 * nanToZero(st.latencyP50), 0, 'f', 1).arg(1e3 * nanToZero(st.latencyP99), 0, 'f', 1);
     out << QStringLiteral("  frame -> tracker p50 / p99          %1 / %2 ms\n").arg(1e3 * nanToZero(flP50), 0, 'f', 1).arg(1e3 * nanToZero(flP99), 0, 'f', 1);
     out << QStringLiteral("  control cycle median / p99          %1 / %2 ms\n").arg(motionStats.medianPeriod * 1e3, 0, 'f', 1).arg(motionStats.p99Period * 1e3, 0, 'f', 1);
     out << QStringLiteral("  CRC errors seen / replies damaged   %1 / %2 (rig: %3 requests, %4 % damaged)\n")
