@@ -119,6 +119,36 @@ private slots:
         QVERIFY2(calls.load() >= int(0.9 * wall / 1e-3), qPrintable(QStringLiteral("%1 steps in %2 s").arg(calls.load()).arg(wall)));
     }
 
+    void holdOffs_countOneEpisodeEach_notTheStepsCaughtUpAfterIt()
+    {
+        // The rig's "machine stall" report (headless/rig_stall_watch.h): two 60 ms hold-offs are two
+        // hold-offs, whatever the number of late steps caught up behind each; shorter jitter is none.
+        rig::PacedRunnerOptions o{1e-3, 1.0, false, 250};
+        o.holdOffThreshold = 0.025;
+        rig::PacedRunner runner(o);
+        std::atomic<int> calls{0};
+        QVERIFY(runner.start([&] {
+            const int n = ++calls;
+            if (n == 50 || n == 300)
+                std::this_thread::sleep_for(60ms);
+            else if (n == 150)
+                std::this_thread::sleep_for(10ms);
+            return n < 450;
+        }));
+        QTRY_VERIFY_WITH_TIMEOUT(!runner.running(), 5000);
+        runner.stop();
+        const std::uint64_t expected = 2;
+        QCOMPARE(runner.holdOffs(), expected);
+        QVERIFY2(runner.lastHoldOff() >= 0.055 && runner.lastHoldOff() <= runner.maxLag(),
+                 qPrintable(QStringLiteral("last hold-off %1 s, max lag %2 s").arg(runner.lastHoldOff()).arg(runner.maxLag())));
+        // A new run starts counting again.
+        QVERIFY(runner.start([&] { return false; }));
+        QTRY_VERIFY_WITH_TIMEOUT(!runner.running(), 5000);
+        runner.stop();
+        QCOMPARE(runner.holdOffs(), std::uint64_t(0));
+        QCOMPARE(runner.lastHoldOff(), 0.0);
+    }
+
     void stepDue_fallsBehindTheClockWhileCatchingUp_andKeepsThePeriod()
     {
         // What a step's result stands for (VirtualRig::observeCell): right after a 100 ms hold-off the

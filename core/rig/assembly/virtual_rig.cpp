@@ -350,6 +350,16 @@ double VirtualRig::maxLag() const
     return m_runner ? m_runner->maxLag() : 0.0;
 }
 
+std::uint64_t VirtualRig::holdOffs() const
+{
+    return m_runner ? m_runner->holdOffs() : 0;
+}
+
+double VirtualRig::lastHoldOff() const
+{
+    return m_runner ? m_runner->lastHoldOff() : 0.0;
+}
+
 RtuBusServer *VirtualRig::busOfJoint(int joint) const
 {
     if (m_buses.empty() || joint < 0 || joint > 3)

@@ -143,6 +143,12 @@ public:
     [[nodiscard]] double lostTime() const;
     /// [s] the longest the plant thread has been behind its schedule (PacedRunner::maxLag()).
     [[nodiscard]] double maxLag() const;
+    /// Times the host did not run the plant thread for more than 25 ms (PacedRunner::holdOffs()). The
+    /// plant then runs the missed steps back to back: the drives ran on their last commands meanwhile,
+    /// as real drives would while the PC froze, so a timing fault that follows is the PC's.
+    [[nodiscard]] std::uint64_t holdOffs() const;
+    /// [s] the longest lag of the latest hold-off (PacedRunner::lastHoldOff()).
+    [[nodiscard]] double lastHoldOff() const;
 
     // --- fault injection (any thread) ---------------------------------------------------------------
     void setDriveSilent(int joint, bool silent);

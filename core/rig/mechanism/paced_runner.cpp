@@ -40,6 +40,8 @@ PacedRunner::PacedRunner(const PacedRunnerOptions &options)
         m_options.realTimeFactor = 1.0;
     if (m_options.maxCatchUpSteps < 1)
         m_options.maxCatchUpSteps = 1;
+    if (!std::isfinite(m_options.holdOffThreshold) || m_options.holdOffThreshold <= 0.0)
+        m_options.holdOffThreshold = 0.025;
 }
 
 PacedRunner::~PacedRunner()
@@ -56,6 +58,8 @@ bool PacedRunner::start(StepFunction step)
     m_overruns = 0;
     m_lostNanos = 0;
     m_maxLagNanos = 0;
+    m_holdOffs = 0;
+    m_lastHoldOffNanos = 0;
     m_achievedFactor = 0.0;
     m_realTime = false;
     m_dueNanos = nowNanos();
@@ -78,6 +82,8 @@ void PacedRunner::run(StepFunction step)
         m_realTime = platform::requestRealTimeScheduling(m_options.realTimePriority).realTime;
     const auto wallPeriod = static_cast<std::int64_t>(
         std::llround(m_options.period / m_options.realTimeFactor * double(kNanosPerSecond)));
+    const auto holdOffThreshold = static_cast<std::int64_t>(std::llround(m_options.holdOffThreshold * double(kNanosPerSecond)));
+    bool heldOff = false; // inside a hold-off episode (lag above the threshold)
     const std::int64_t start = nowNanos();
     std::int64_t scheduleStart = start;
     std::uint64_t scheduled = 0; // steps released since scheduleStart
@@ -86,10 +92,21 @@ void PacedRunner::run(StepFunction step)
         if (!m_options.freeRunning) {
             const std::int64_t deadline = scheduleStart + std::int64_t(scheduled) * wallPeriod;
             const std::int64_t now = nowNanos();
-            if (now < deadline) {
+            const std::int64_t lag = now - deadline;
+            if (lag <= 0)
                 sleepUntil(deadline);
-            } else if (now - deadline > m_maxLagNanos.load(std::memory_order_relaxed)) {
-                m_maxLagNanos.store(now - deadline, std::memory_order_relaxed);
+            else if (lag > m_maxLagNanos.load(std::memory_order_relaxed))
+                m_maxLagNanos.store(lag, std::memory_order_relaxed);
+            if (lag > holdOffThreshold) {
+                if (!heldOff) {
+                    heldOff = true;
+                    m_lastHoldOffNanos.store(lag, std::memory_order_relaxed);
+                    m_holdOffs.fetch_add(1, std::memory_order_release);
+                } else if (lag > m_lastHoldOffNanos.load(std::memory_order_relaxed)) {
+                    m_lastHoldOffNanos.store(lag, std::memory_order_relaxed);
+                }
+            } else {
+                heldOff = false;
             }
             if (now >= deadline && now - deadline > std::int64_t(m_options.maxCatchUpSteps) * wallPeriod) {
                 m_overruns.fetch_add(1, std::memory_order_relaxed);

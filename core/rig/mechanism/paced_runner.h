@@ -31,6 +31,9 @@ struct PacedRunnerOptions
     /// SCHED_FIFO priority [1, 99] the paced thread asks for (platform/thread_scheduling.h); 0 = normal
     /// scheduling. Never when free-running: a real-time thread that never sleeps would take a core.
     int realTimePriority = 0;
+    /// A lag beyond this [s] counts as one hold-off (holdOffs()): the host did not run the thread for
+    /// that long. 25 ms is far beyond what a paced real-time thread sees on a PC that keeps time (< 10 ms).
+    double holdOffThreshold = 0.025;
 };
 
 class PacedRunner
@@ -56,6 +59,11 @@ public:
     [[nodiscard]] double lostTime() const { return double(m_lostNanos.load()) * 1e-9; }
     /// The longest the thread has been behind its schedule [s] (how long the host held it off).
     [[nodiscard]] double maxLag() const { return double(m_maxLagNanos.load()) * 1e-9; }
+    /// Times the thread fell more than options().holdOffThreshold behind its schedule (one per episode:
+    /// the steps caught up after it do not count again).
+    [[nodiscard]] std::uint64_t holdOffs() const { return m_holdOffs.load(); }
+    /// The longest lag of the latest such episode [s]; 0 before the first.
+    [[nodiscard]] double lastHoldOff() const { return double(m_lastHoldOffNanos.load()) * 1e-9; }
     /// Simulated time / wall time of the last (or current) run; 0 before the first step.
     [[nodiscard]] double achievedRealTimeFactor() const { return m_achievedFactor.load(); }
     [[nodiscard]] const PacedRunnerOptions &options() const { return m_options; }
@@ -78,6 +86,8 @@ private:
     std::atomic<std::uint64_t> m_overruns{0};
     std::atomic<std::int64_t> m_lostNanos{0};
     std::atomic<std::int64_t> m_maxLagNanos{0};
+    std::atomic<std::uint64_t> m_holdOffs{0};
+    std::atomic<std::int64_t> m_lastHoldOffNanos{0};
     std::atomic<double> m_achievedFactor{0.0};
     std::atomic<std::int64_t> m_dueNanos{0};
     std::atomic<bool> m_realTime{false};
