@@ -138,7 +138,8 @@ signals:
     void stateChanged(deltapick::cell::CellState state, const QString &reason);
     void partDecided(const deltapick::cell::PartEvent &event);
     void pickCommanded(const deltapick::cell::PickCommand &command);
-    /// severity: "info", "warning", "alarm"; source: "drives", "io", "camera", "cell".
+    /// severity: "info", "warning", "alarm"; source: "drives", "io", "camera", "cell" (the assemblies add
+    /// "database" and "virtual rig").
     void alarm(const QString &source, const QString &severity, const QString &message);
     /// Mid-exposure → in the tracker, per processed frame [s].
     void frameLatency(double seconds);

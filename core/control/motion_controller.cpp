@@ -594,6 +594,8 @@ void MotionController::armPhaseDeadline()
     if (ms == 0)
         return; // every batch has reported already (a new phase may have armed its own)
     m_phaseDeadlineMs = ms;
+    m_phaseDeadlineRenewed = false;
+    m_phaseArmed.start();
     m_phaseDeadline.start(ms);
 }
 
@@ -601,6 +603,20 @@ void MotionController::onPhaseDeadline()
 {
     if (m_phase == Phase::Idle)
         return;
+    // Fired well after it was due: this thread itself was not run (a PC that froze; docs/reliability.md).
+    // The answers may be waiting in the ports' buffers, behind this timer in the event queue, and the
+    // buses could not have finished without the thread. Blaming a bus would close it and leave its drives
+    // on their last speed command until it reconnects; give the batch its deadline once more instead.
+    // 20 ms: this thread is real-time; on a PC that keeps time its timers fire within a few ms.
+    const qint64 overdue = m_phaseArmed.elapsed() - m_phaseDeadlineMs;
+    if (!m_phaseDeadlineRenewed && overdue > 20) {
+        qCWarning(lcMotion, "batch deadline noticed %lld ms after it was due: this thread was held off; "
+                            "the buses get %d ms more", static_cast<long long>(overdue), m_phaseDeadlineMs);
+        m_phaseDeadlineRenewed = true;
+        m_phaseArmed.start();
+        m_phaseDeadline.start(m_phaseDeadlineMs);
+        return;
+    }
     // A batch that does not report leaves the drives with their last speed command and this loop
     // waiting: the one thing the control loop must never do. Treat the bus as lost: fault, close it,
     // quick-stop the drives that can still hear us, reconnect.

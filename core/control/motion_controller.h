@@ -22,6 +22,7 @@
 #include "core/kinematics/workspace.h"
 #include "core/motion/trajectory.h"
 
+#include <QElapsedTimer>
 #include <QObject>
 #include <QVector>
 #include <QTimer>
@@ -168,6 +169,8 @@ private:
     QTimer m_reconnectTimer;
     QTimer m_phaseDeadline;
     int m_phaseDeadlineMs = 0; ///< the armed deadline, for the message
+    QElapsedTimer m_phaseArmed; ///< since the deadline was armed
+    bool m_phaseDeadlineRenewed = false; ///< renewed once already because this thread was held off
 
     kinematics::JointVector m_q = kinematics::JointVector::Zero();
     kinematics::JointVector m_qPrev = kinematics::JointVector::Zero();

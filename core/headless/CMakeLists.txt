@@ -4,6 +4,7 @@ deltapick_add_core_library(headless
   SOURCES
     cell_assembly.h cell_assembly.cpp
     virtual_cell.h virtual_cell.cpp
+    rig_stall_watch.h rig_stall_watch.cpp
     hardware_cell.h hardware_cell.cpp
     rehearsal_config.h rehearsal_config.cpp
     hardware_run.h hardware_run.cpp

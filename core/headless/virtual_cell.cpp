@@ -47,6 +47,8 @@ bool VirtualCell::open(QString *error)
     std::string why;
     if (!m_rig->start(&why))
         return fail(QString::fromStdString(why));
+    m_machineStalls = 0;
+    m_stallWatch = std::make_unique<RigStallWatch>(*m_rig);
 
     // Calibration: the stored chain if it is valid for this camera, else commission the virtual cell.
     m_cameraSettings = rig::defaultRigCamera();
@@ -100,6 +102,9 @@ bool VirtualCell::open(QString *error)
     cell::CellDevices devices{m_motion.get(), m_io.get(), m_capture.get(), m_vision.get(), m_clock, QString()};
     m_cell = std::make_unique<cell::CellController>(cellConfig(), devices, kinematics::DeltaKinematics(rc.geometry),
                                                     motion::JointLimits::from(mc.driveTrain));
+    connect(m_stallWatch.get(), &RigStallWatch::stalled, m_cell.get(), [cell = m_cell.get()](std::uint64_t, double, const QString &message) {
+        emit cell->alarm(QStringLiteral("virtual rig"), QStringLiteral("warning"), message);
+    });
     const QJsonObject settings{{QStringLiteral("beltSpeed"), m_options.beltSpeed}, {QStringLiteral("partRate"), m_options.partRate},
                                {QStringLiteral("parts"), qint64(m_options.parts)}, {QStringLiteral("seed"), qint64(m_options.seed)},
                                {QStringLiteral("rig"), QStringLiteral("virtual (simulated)")}};
@@ -113,8 +118,15 @@ bool VirtualCell::open(QString *error)
 
 void VirtualCell::close()
 {
+    if (m_stallWatch)
+        m_stallWatch->check(); // the stalls of a run that ends now (a test's failure) are in its log
     closeDevices();
     m_camera = nullptr;
+    if (m_stallWatch) {
+        m_stallWatch->check();
+        m_machineStalls = m_stallWatch->reported();
+    }
+    m_stallWatch.reset();
     if (m_rig)
         m_rig->stop();
     m_rig.reset();

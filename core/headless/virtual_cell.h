@@ -7,6 +7,7 @@
 /// same way.
 
 #include "core/headless/cell_assembly.h"
+#include "core/headless/rig_stall_watch.h"
 #include "core/rig/assembly/virtual_rig.h"
 #include "core/rig/camera/rig_camera.h"
 
@@ -58,6 +59,8 @@ public:
     [[nodiscard]] double beltWidth() const override;
 
     [[nodiscard]] rig::VirtualRig *rig() const { return m_rig.get(); }
+    /// Machine stalls reported so far (RigStallWatch); 0 before open().
+    [[nodiscard]] std::uint64_t machineStalls() const { return m_stallWatch ? m_stallWatch->reported() : m_machineStalls; }
     [[nodiscard]] vision::RenderedCamera *camera() const { return m_camera; }
     [[nodiscard]] const VirtualCellOptions &options() const { return m_options; }
 
@@ -66,9 +69,11 @@ private:
 
     VirtualCellOptions m_options;
     std::unique_ptr<rig::VirtualRig> m_rig;
+    std::unique_ptr<RigStallWatch> m_stallWatch; ///< "machine stall" warnings and alarms while it runs
     rig::RigCameraSettings m_cameraSettings;
     vision::RenderedCamera *m_camera = nullptr; ///< owned by m_capture
     std::vector<QString> m_classNames;
+    std::uint64_t m_machineStalls = 0; ///< kept when the watch ends at close()
 };
 
 } // namespace deltapick::headless

@@ -29,3 +29,7 @@ if(TARGET deltapick_headless AND DELTAPICK_IO_FIRMWARE_AVAILABLE)
   set_property(TEST test_hardware_cell APPEND PROPERTY ENVIRONMENT
     "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/io/lsan-simavr.supp")
 endif()
+if(TARGET deltapick_headless)
+  # The rig's machine-stall report on a real stall of this process (SIGSTOP / SIGCONT).
+  deltapick_add_test(NAME test_machine_stall SOURCES test_machine_stall.cpp LIBS deltapick::headless LABELS integration TIMEOUT 60)
+endif()
