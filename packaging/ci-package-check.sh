@@ -144,9 +144,13 @@ headless() { # one run, output in run.log and run.err; returns deltapick's exit 
     (cd /tmp && "${run[@]}") >"$work/run.log" 2>"$work/run.err"
   fi
 }
-# The virtual rig runs in real time: on a busy machine a drive can miss its 30 ms deadline, which the
-# cell rightly treats as a fault. A packaging error fails every time, so one more attempt is allowed.
-for attempt in 1 2; do
+# The virtual rig runs in real time. A machine that stops running its threads for more than 25 ms (a
+# loaded PC, a virtual machine's host) lets the drives run on old commands, and the cell rightly stops on
+# it; the rig then says "machine stall:" (tests/run-retrying-machine-stalls.sh has the same policy). Such
+# a run is inconclusive and runs again, up to 3 times; any other failure, a packaging error above all,
+# fails at once.
+attempts=3
+for (( attempt = 1; attempt <= attempts; ++attempt )); do
   set +e
   headless
   rc=$?
@@ -156,11 +160,12 @@ for attempt in 1 2; do
     break
   fi
   [ "$rc" -eq 0 ] || echo "deltapick --headless exited with $rc"
-  if [ "$attempt" -eq 2 ]; then
+  stall=$(grep -m 1 -o 'machine stall: .*' "$work/run.err" || true)
+  if [ -z "$stall" ] || [ "$attempt" -eq "$attempts" ]; then
     tail -n 40 "$work/run.err"
-    fail "headless production (2 attempts)"
+    fail "headless production (attempt $attempt of $attempts${stall:+, after a machine stall})"
   fi
-  echo "package-check: attempt 1 failed; once more"
+  echo "package-check: attempt $attempt failed after a machine stall; once more. The rig said: $stall"
 done
 if [ "$isolated" -eq 1 ]; then
   echo "ran with $build_dir and $source_dir hidden: firmware and data came from the package"

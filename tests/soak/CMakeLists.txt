@@ -7,11 +7,11 @@ if(TARGET deltapick AND DELTAPICK_IO_FIRMWARE_AVAILABLE)
   find_program(DELTAPICK_PYTHON3 python3)
   if(DELTAPICK_PYTHON3)
     add_test(NAME soak_short
-             COMMAND ${PROJECT_SOURCE_DIR}/packaging/soak/run-soak.sh $<TARGET_FILE:deltapick> 60
+             COMMAND ${DELTAPICK_TEST_RUNNER} ${PROJECT_SOURCE_DIR}/packaging/soak/run-soak.sh $<TARGET_FILE:deltapick> 60
                      --seed 7 --calibration-dir ${CMAKE_CURRENT_BINARY_DIR}/calibration)
     set_tests_properties(soak_short PROPERTIES
       LABELS soak
       TIMEOUT 240
-      ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/data;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/config;LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/io/lsan-simavr.supp")
+      ENVIRONMENT "DELTAPICK_RETRY_LOG=${DELTAPICK_RETRY_LOG};QT_QPA_PLATFORM=offscreen;XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/data;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/config;LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/io/lsan-simavr.supp")
   endif()
 endif()
