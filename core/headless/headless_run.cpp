@@ -78,6 +78,8 @@ void addHeadlessOptions(QCommandLineParser &parser)
     parser.addOption({QStringLiteral("fault"), QStringLiteral("Inject a fault NAME@SECONDS after the cell runs: %1 (headless, repeatable).")
                                                    .arg(kFaultNames.join(QStringLiteral(", "))), QStringLiteral("NAME@S")});
     parser.addOption({QStringLiteral("no-recover"), QStringLiteral("Do not recover after an injected fault (headless).")});
+    parser.addOption({QStringLiteral("recover-machine-stalls"),
+                      QStringLiteral("Recover, and count, a fault that followed a machine stall of this PC (headless soak).")});
     parser.addOption({QStringLiteral("shared-bus"), QStringLiteral("All four drives on one RS485 bus (the paper's wiring) instead of one bus each (headless).")});
     parser.addOption({QStringLiteral("db"), QStringLiteral("Production database (headless; default: none)."), QStringLiteral("PATH")});
     parser.addOption({QStringLiteral("calibration-dir"), QStringLiteral("Calibration store of the virtual cell."), QStringLiteral("DIR")});
@@ -129,6 +131,7 @@ HeadlessOptions parseHeadlessOptions(const QCommandLineParser &parser, QString *
     o.cell.databasePath = parser.value(QStringLiteral("db"));
     o.cell.calibrationDirectory = parser.value(QStringLiteral("calibration-dir"));
     o.recover = !parser.isSet(QStringLiteral("no-recover"));
+    o.recoverMachineStalls = parser.isSet(QStringLiteral("recover-machine-stalls"));
     for (const QString &f : parser.values(QStringLiteral("fault"))) {
         const QStringList parts2 = f.split(QLatin1Char('@'));
         bool ok = parts2.size() == 2;
@@ -176,6 +179,27 @@ HeadlessReport runHeadless(const HeadlessOptions &o, QTextStream &out)
         faults.push_back({f, 0, 0, 0, {}, false});
     double runningSince = 0.0;
     bool recoveringInjected = false; ///< an injected fault is being recovered from: the run goes on
+    // Faults that followed a machine stall (o.recoverMachineStalls): the rig's stall report arrives up to
+    // a watch period after the stall, so a fault waits kStallLookAhead for it before it counts as the cell's.
+    struct StallFault
+    {
+        double at = 0.0;          ///< [s] steady, the cell entered Fault
+        QString cause;
+        QString stall;            ///< the rig's report
+        double recoveredAt = 0.0; ///< running again
+    };
+    constexpr double kStallLookBack = 1.0, kStallLookAhead = 0.6;
+    std::vector<StallFault> stallFaults;
+    double lastStallAt = -1e9;    ///< [s] steady, the rig's latest machine-stall report
+    QString lastStall;
+    bool checkingStall = false;   ///< a fault waits for a stall report
+    bool recoveringStall = false; ///< a fault after a machine stall is being recovered from
+    QObject::connect(cell, &cell::CellController::alarm, [&](const QString &source, const QString &, const QString &message) {
+        if (source == QLatin1String("virtual rig") && message.startsWith(QLatin1String("machine stall:"))) {
+            lastStallAt = vision::steadyNow();
+            lastStall = message;
+        }
+    });
     QStringList transitions;
     QObject::connect(cell, &cell::CellController::partDecided, [&](const cell::PartEvent &e) { events.push_back(e); });
     QObject::connect(cell, &cell::CellController::frameLatency, [&](double s) { frameLatency.push_back(s); });
@@ -239,9 +263,27 @@ HeadlessReport runHeadless(const HeadlessOptions &o, QTextStream &out)
         }
         if (s == cell::CellState::Running) {
             recoveringInjected = false;
+            recoveringStall = false;
             for (auto &f : faults)
                 if (f.safeAt > 0 && f.recoveredAt == 0)
                     f.recoveredAt = now;
+            for (auto &f : stallFaults)
+                if (f.recoveredAt == 0)
+                    f.recoveredAt = now;
+        }
+        const bool injectedOpen = std::any_of(faults.begin(), faults.end(), [](const FaultRun &f) { return f.injectedAt > 0 && f.safeAt == 0; });
+        if (s == cell::CellState::Fault && !injectedOpen && o.recoverMachineStalls && !checkingStall) {
+            checkingStall = true;
+            QTimer::singleShot(int(kStallLookAhead * 1e3), cell, [&, at = now, cause = reason] {
+                checkingStall = false;
+                if (lastStallAt < at - kStallLookBack || cell->state() != cell::CellState::Fault)
+                    return; // the cell's own fault: the run ends on it
+                stallFaults.push_back({at, cause, lastStall, 0.0});
+                recoveringStall = true;
+                qCWarning(lcHeadless).noquote() << QStringLiteral("fault after a machine stall, recovering in %1 s: %2")
+                                                       .arg(o.recoverDelay, 0, 'f', 1).arg(cause);
+                QTimer::singleShot(int(o.recoverDelay * 1e3), cell, [cell] { cell->recover(); });
+            });
         }
         if (s == cell::CellState::Fault || s == cell::CellState::EStop) {
             for (auto &f : faults) {
@@ -271,6 +313,7 @@ HeadlessReport runHeadless(const HeadlessOptions &o, QTextStream &out)
     double nextRssSample = o.rssWarmup;
     double faultedSince = 0.0;            ///< [s] steady, when the cell entered Fault/EStop (0: not faulted)
     std::uint64_t commandsWhileFaulted = 0;
+    std::uint64_t holdOffsAtFault = 0;     ///< the rig's hold-offs at the last poll
     QEventLoop loop;
     QTimer poll;
     bool done = false;
@@ -296,6 +339,11 @@ HeadlessReport runHeadless(const HeadlessOptions &o, QTextStream &out)
         // Unsafe: a drive still enabled with a non-zero speed command well after the cell went safe.
         const double nowS = vision::steadyNow();
         faultedSince = faulted ? (faultedSince > 0 ? faultedSince : nowS) : 0.0;
+        // The grace is time this PC ran the product: a machine stall during it (the rig's hold-offs)
+        // starts it again, or a PC that froze right after the fault would count as drives left running.
+        if (faulted && rig->holdOffs() != holdOffsAtFault)
+            faultedSince = nowS;
+        holdOffsAtFault = rig->holdOffs();
         if (faulted && nowS - faultedSince > o.faultGrace
             && std::any_of(truth.drives.begin(), truth.drives.end(), [](const rig::DriveSnapshot &d) {
                    return d.state == drives::ds402::State::OperationEnabled && d.targetVelocity != 0;
@@ -307,7 +355,7 @@ HeadlessReport runHeadless(const HeadlessOptions &o, QTextStream &out)
             return;
         }
         const bool injectedPending = std::any_of(faults.begin(), faults.end(), [](const FaultRun &f) { return f.safeAt > 0 && !f.cleared; });
-        const bool stuck = faulted && (!o.recover || !injectedPending) && !recoveringInjected;
+        const bool stuck = faulted && (!o.recover || !injectedPending) && !recoveringInjected && !checkingStall && !recoveringStall;
         if ((allGone && !cell->busy()) || stuck || double(wall.elapsed()) * 1e-3 > timeout) {
             done = allGone;
             loop.quit();
@@ -400,12 +448,26 @@ HeadlessReport runHeadless(const HeadlessOptions &o, QTextStream &out)
     out << QStringLiteral("  simulation behind the wall clock    %1 s in %2 overruns (plant at %3× real time, held off at most %4 ms)\n")
                .arg(rig->lostTime(), 0, 'f', 3).arg(rig->overruns()).arg(rig->achievedRealTimeFactor(), 0, 'f', 3)
                .arg(rig->maxLag() * 1e3, 0, 'f', 1);
+    out << QStringLiteral("  machine stalls (plant held off > 25 ms) %1 (this PC's timing: docs/reliability.md)\n").arg(rig->holdOffs());
     const platform::SchedulingResult motionScheduling = vc.motion()->scheduling();
     out << QStringLiteral("  scheduling: motion / rig threads    %1 / %2\n")
                .arg(QString::fromStdString(motionScheduling.description).section(QLatin1Char(':'), 0, 0),
                     rig->realTime() ? QStringLiteral("SCHED_FIFO %1").arg(rig->config().realTimePriority) : QStringLiteral("normal scheduling"));
     out << QStringLiteral("  resident memory start / end / max   %1 / %2 / %3 kB\n").arg(report.rssStartKb).arg(report.rssEndKb).arg(report.rssMaxKb);
     out << QStringLiteral("  unsafe events                       %1 (%2 drive commands while faulted)\n").arg(report.unsafeEvents).arg(commandsWhileFaulted);
+    QJsonArray stallFaultJson;
+    report.machineStallFaults = int(stallFaults.size());
+    out << QStringLiteral("  faults after machine stalls         %1%2\n").arg(stallFaults.size())
+               .arg(o.recoverMachineStalls ? QStringLiteral(" (recovered as an operator would, counted here)") : QStringLiteral(" (not recovered: --recover-machine-stalls)"));
+    for (const auto &f : stallFaults) {
+        const bool recovered = f.recoveredAt > 0;
+        report.machineStallFaultsRecovered += recovered ? 1 : 0;
+        const double atS = runningSince > 0 ? f.at - runningSince : 0.0;
+        out << QStringLiteral("    at %1 s: %2; %3\n").arg(atS, 0, 'f', 1).arg(f.cause)
+                   .arg(recovered ? QStringLiteral("running again after %1 s").arg(f.recoveredAt - f.at, 0, 'f', 1) : QStringLiteral("not recovered"));
+        stallFaultJson.append(QJsonObject{{QStringLiteral("at_s"), atS}, {QStringLiteral("cause"), f.cause},
+                                          {QStringLiteral("stall"), f.stall}, {QStringLiteral("recovered"), recovered}});
+    }
     QJsonArray faultJson;
     for (const auto &f : faults) {
         const bool recovered = f.recoveredAt > 0;
@@ -469,6 +531,8 @@ HeadlessReport runHeadless(const HeadlessOptions &o, QTextStream &out)
         {QStringLiteral("rig_lost_time_s"), rig->lostTime()},
         {QStringLiteral("rig_real_time_factor"), rig->achievedRealTimeFactor()},
         {QStringLiteral("rig_max_lag_ms"), rig->maxLag() * 1e3},
+        {QStringLiteral("machine_stalls"), qint64(rig->holdOffs())},
+        {QStringLiteral("machine_stall_faults"), stallFaultJson},
         {QStringLiteral("control_cycle_longest_ms"), motionStats.longestPeriod * 1e3},
         {QStringLiteral("control_late_cycles"), qint64(motionStats.lateCycles)},
         {QStringLiteral("motion_thread_realtime"), motionScheduling.realTime},

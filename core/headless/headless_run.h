@@ -43,6 +43,10 @@ struct HeadlessOptions
     double rssWarmup = 20.0;    ///< [s] after the start before resident memory is sampled
     double rssPeriod = 5.0;     ///< [s] between resident-memory samples
     double faultGrace = 0.5;    ///< [s] after Fault/EStop before a moving command counts as unsafe
+    /// recover() a fault that followed a machine stall (RigStallWatch: this PC did not run the rig for
+    /// > 25 ms), as an operator who read the alarm would; the soak does, and counts each. A fault with
+    /// no stall reported from 1 s before it to 0.6 s after it still ends the run.
+    bool recoverMachineStalls = false;
 };
 
 /// The run's figures (also the JSON line).
@@ -54,6 +58,8 @@ struct HeadlessReport
     std::uint64_t picked = 0, missed = 0, doublePicks = 0, reachable = 0;
     double reachableSuccessRate = 0.0;
     int faultsRecovered = 0;
+    int machineStallFaults = 0;   ///< faults that followed a machine stall (recoverMachineStalls)
+    int machineStallFaultsRecovered = 0;
     qint64 rssStartKb = 0;        ///< [kB] first sample after the warm-up (the end one if the run was shorter)
     qint64 rssEndKb = 0;          ///< [kB] at the end of the run
     qint64 rssMaxKb = 0;          ///< [kB] largest sample

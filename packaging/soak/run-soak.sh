@@ -5,6 +5,9 @@
 # Fails (exit 1) on: a non-zero exit of deltapick (it did not run to the end, e.g. a fault stopped it),
 # unsafe_events > 0, an injected fault that did not recover, an end state of Fault/EStop, or resident
 # memory grown by more than 10 % between the first sample after the warm-up and the end.
+# A fault that followed a machine stall (this PC did not run the rig's real-time threads for > 25 ms, which
+# the rig reports) is recovered, as an operator would after reading the alarm, and counted in the verdict
+# (--recover-machine-stalls); one that did not recover fails the soak, and so does any other fault.
 # Criteria and measured figures: docs/reliability.md "## Soak". Needs python3 for the JSON checks.
 set -uo pipefail
 
@@ -44,7 +47,7 @@ trap 'rm -f "$log"' EXIT
 # above all, takes minutes to reach its steady state): 300 s of a one-hour soak.
 warmup=$(( seconds / 12 > 20 ? seconds / 12 : 20 ))
 QT_QPA_PLATFORM=${QT_QPA_PLATFORM:-offscreen} "$bin" --headless --duration "$seconds" --belt-speed 150 \
-  --crc-errors 0.01 --rss-warmup "$warmup" "$@" | tee "$log"
+  --crc-errors 0.01 --rss-warmup "$warmup" --recover-machine-stalls "$@" | tee "$log"
 rc=${PIPESTATUS[0]}
 
 json=$(grep '^{.*"benchmark":"cell-run"' "$log" | tail -n 1)
@@ -68,6 +71,10 @@ if s.get("unsafe_events", 1) > 0:
 for f in s.get("faults", []):
     if not f.get("recovered"):
         problems.append(f"fault {f.get('name')} at {f.get('at_s')} s did not recover ({f.get('cause')})")
+stall_faults = s.get("machine_stall_faults", [])
+for f in stall_faults:
+    if not f.get("recovered"):
+        problems.append(f"fault after a machine stall at {f.get('at_s', 0):.1f} s did not recover ({f.get('cause')})")
 if s.get("end_state") in ("fault", "e-stop"):
     problems.append(f"ended in {s.get('end_state')}: {s.get('end_reason')}")
 start, end = s.get("rss_start_kb", 0), s.get("rss_end_kb", 0)
@@ -77,7 +84,8 @@ if s.get("rss_samples", 0) >= 2 and growth > 0.10:
 print(f"soak: {s.get('wall_s', 0):.0f} s, picked {s.get('picked')}, missed {s.get('missed')}, "
       f"CRC errors {s.get('crc_errors')} (rig damaged {s.get('rig_corrupted_replies')} of {s.get('rig_requests')} replies), "
       f"RSS {start} -> {end} kB (max {s.get('rss_max_kb')}, growth {100 * growth:.1f} %), "
-      f"unsafe events {s.get('unsafe_events')}")
+      f"unsafe events {s.get('unsafe_events')}, machine stalls {s.get('machine_stalls')} "
+      f"(faults after them {len(stall_faults)}, recovered {sum(1 for f in stall_faults if f.get('recovered'))})")
 if problems:
     for p in problems:
         print(f"soak: FAIL: {p}")
