@@ -31,5 +31,5 @@ if(TARGET deltapick_headless AND DELTAPICK_IO_FIRMWARE_AVAILABLE)
 endif()
 if(TARGET deltapick_headless)
   # The rig's machine-stall report on a real stall of this process (SIGSTOP / SIGCONT).
-  deltapick_add_test(NAME test_machine_stall SOURCES test_machine_stall.cpp LIBS deltapick::headless LABELS integration TIMEOUT 60)
+  deltapick_add_test(NAME test_machine_stall SOURCES test_machine_stall.cpp LIBS deltapick::headless LABELS integration TIMEOUT 240)
 endif()

@@ -1,18 +1,22 @@
 // The rig's "machine stall" report (headless/rig_stall_watch.h) on a real one: this test process is
 // stopped (SIGSTOP) for 150 ms by a helper and continued (SIGCONT), which holds off every thread of it,
 // the rig's real-time plant thread included, as a PC or a virtual machine's host does when it does not
-// run them. (Its output therefore says "machine stall:" by design; tests/run-retrying-machine-stalls.sh
-// would run it once more if it failed.)
+// run them: the report itself, the motion controller's batch deadline across such a stop, and the
+// headless run's (the soak's) recovery after a fault that followed one. (Its output therefore says
+// "machine stall:" by design; tests/run-retrying-machine-stalls.sh would run it once more if it failed.)
 #include "cell_test_util.h"
+#include "core/headless/headless_run.h"
 #include "core/headless/rig_stall_watch.h"
 #include "core/headless/virtual_cell.h"
 #include "core/rig/assembly/virtual_rig.h"
 
+#include <QJsonObject>
 #include <QProcess>
 #include <QSignalSpy>
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QTextStream>
 
 #include <unistd.h>
 
@@ -93,6 +97,36 @@ private slots:
             stallAlarm = stallAlarm || (a.at(0).toString() == QLatin1String("virtual rig") && a.at(2).toString().startsWith(QLatin1String("machine stall:")));
         QVERIFY2(stallAlarm, "the stall was not raised as an alarm");
         vc.close();
+    }
+
+    void headlessProduction_ridesThroughStalls_withoutUnsafeEvents()
+    {
+        // The soak's policy (run-soak.sh: --recover-machine-stalls) on two 400 ms stops during
+        // production: a fault that follows one is recovered and counted, nothing counts as unsafe (the
+        // fault's 0.5 s grace is time the PC ran), and the run ends running. With a bus closed after a
+        // stop (fixed above) its drive ran on past the grace: an unsafe event in the headless count.
+        QTemporaryDir dir;
+        headless::HeadlessOptions o;
+        o.cell.partRate = 0.5;
+        o.cell.seed = 5;
+        o.cell.calibrationDirectory = dir.path() + QStringLiteral("/calibration");
+        o.duration = 22.0;
+        o.recoverMachineStalls = true;
+        QVERIFY(QProcess::startDetached(QStringLiteral("sh"), {QStringLiteral("-c"),
+            QStringLiteral("sleep 10; kill -STOP %1; sleep 0.4; kill -CONT %1; sleep 6; kill -STOP %1; sleep 0.4; kill -CONT %1")
+                .arg(::getpid())}));
+        QString text;
+        QTextStream out(&text);
+        const headless::HeadlessReport r = headless::runHeadless(o, out);
+        out.flush();
+        qInfo().noquote() << text;
+        QVERIFY2(r.error.isEmpty(), qPrintable(r.error));
+        QVERIFY2(r.json.value(QStringLiteral("machine_stalls")).toInt() >= 2, "the stops were not seen as machine stalls");
+        QCOMPARE(r.unsafeEvents, std::uint64_t(0));
+        QCOMPARE(r.machineStallFaultsRecovered, r.machineStallFaults);
+        QCOMPARE(r.json.value(QStringLiteral("end_state")).toString(), QStringLiteral("running"));
+        QVERIFY(r.completed);
+        QVERIFY(r.picked > 0);
     }
 
     void message_countsSeveralHoldOffs_andNamesTheScheduling()
