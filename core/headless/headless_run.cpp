@@ -448,7 +448,8 @@ HeadlessReport runHeadless(const HeadlessOptions &o, QTextStream &out)
     out << QStringLiteral("  simulation behind the wall clock    %1 s in %2 overruns (plant at %3× real time, held off at most %4 ms)\n")
                .arg(rig->lostTime(), 0, 'f', 3).arg(rig->overruns()).arg(rig->achievedRealTimeFactor(), 0, 'f', 3)
                .arg(rig->maxLag() * 1e3, 0, 'f', 1);
-    out << QStringLiteral("  machine stalls (plant held off > 25 ms) %1 (this PC's timing: docs/reliability.md)\n").arg(rig->holdOffs());
+    out << QStringLiteral("  machine stalls (plant held off > 25 ms) %1, host steal > 30 ms on a CPU %2 times (this PC's timing: docs/reliability.md)\n")
+               .arg(rig->holdOffs()).arg(vc.hostStealReports());
     const platform::SchedulingResult motionScheduling = vc.motion()->scheduling();
     out << QStringLiteral("  scheduling: motion / rig threads    %1 / %2\n")
                .arg(QString::fromStdString(motionScheduling.description).section(QLatin1Char(':'), 0, 0),
@@ -532,6 +533,7 @@ HeadlessReport runHeadless(const HeadlessOptions &o, QTextStream &out)
         {QStringLiteral("rig_real_time_factor"), rig->achievedRealTimeFactor()},
         {QStringLiteral("rig_max_lag_ms"), rig->maxLag() * 1e3},
         {QStringLiteral("machine_stalls"), qint64(rig->holdOffs())},
+        {QStringLiteral("host_steal_reports"), qint64(vc.hostStealReports())},
         {QStringLiteral("machine_stall_faults"), stallFaultJson},
         {QStringLiteral("control_cycle_longest_ms"), motionStats.longestPeriod * 1e3},
         {QStringLiteral("control_late_cycles"), qint64(motionStats.lateCycles)},

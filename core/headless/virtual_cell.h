@@ -61,6 +61,8 @@ public:
     [[nodiscard]] rig::VirtualRig *rig() const { return m_rig.get(); }
     /// Machine stalls reported so far (RigStallWatch); 0 before open().
     [[nodiscard]] std::uint64_t machineStalls() const { return m_stallWatch ? m_stallWatch->reported() : m_machineStalls; }
+    /// Reports of the host's steal time so far (RigStallWatch); 0 outside a virtual machine.
+    [[nodiscard]] std::uint64_t hostStealReports() const { return m_stallWatch ? m_stallWatch->stealReports() : 0; }
     [[nodiscard]] vision::RenderedCamera *camera() const { return m_camera; }
     [[nodiscard]] const VirtualCellOptions &options() const { return m_options; }
 

@@ -53,18 +53,26 @@ private slots:
         const std::uint64_t before = rig.holdOffs(); // a noisy machine may have had its own
         QVERIFY(freezeThisProcess(200, 150));
         QTRY_VERIFY_WITH_TIMEOUT(rig.holdOffs() > before, 5000);
-        QTRY_VERIFY_WITH_TIMEOUT(!stalled.isEmpty(), 2000);
-        const double longest = stalled.last().at(1).toDouble();
-        const QString message = stalled.last().at(2).toString();
+        // The hold-off's report (steal-time reports of a virtual machine's host, newHoldOffs 0, may come too).
+        const auto holdOffReports = [&] {
+            QList<QVariantList> r;
+            for (const QVariantList &args : stalled)
+                if (args.at(0).toULongLong() > 0)
+                    r << args;
+            return r;
+        };
+        QTRY_VERIFY_WITH_TIMEOUT(!holdOffReports().isEmpty(), 2000);
+        const double longest = holdOffReports().last().at(1).toDouble();
+        const QString message = holdOffReports().last().at(2).toString();
         qInfo().noquote() << message;
         QVERIFY2(longest >= 0.12 && longest < 2.0, qPrintable(QString::number(longest)));
         QVERIFY(message.startsWith(QLatin1String("machine stall: this PC did not run the virtual rig's plant thread")));
         QVERIFY(message.contains(QStringLiteral("for %1 ms").arg(longest * 1e3, 0, 'f', 0)));
         QCOMPARE(watch.reported(), rig.holdOffs());
         // Reported once: the watch's next checks have nothing new.
-        const qsizetype reports = stalled.size();
+        const qsizetype reports = holdOffReports().size();
         watch.check();
-        QCOMPARE(stalled.size(), reports);
+        QCOMPARE(holdOffReports().size(), reports);
         rig.stop();
     }
 
@@ -127,6 +135,23 @@ private slots:
         QCOMPARE(r.json.value(QStringLiteral("end_state")).toString(), QStringLiteral("running"));
         QVERIFY(r.completed);
         QVERIFY(r.picked > 0);
+    }
+
+    void stealTime_isReadPerCpu_fromProcStat()
+    {
+        // A virtual machine's host that does not run one vCPU: the kernel counts it as that CPU's steal
+        // time, the 8th value of its /proc/stat line (clock ticks). The total line "cpu " is not a CPU.
+        const QByteArray stat = "cpu  1610480 99584 200929 1284365 4602 0 3062 2457 0 0\n"
+                                "cpu0 793661 46216 98641 659991 1648 0 1141 1238 0 0\n"
+                                "cpu1 816818 53368 102288 624373 2953 0 1920 1219 0 0\n"
+                                "intr 123 4 5\nctxt 99\ncpufreq 1\n";
+        const std::vector<std::uint64_t> expected{1238, 1219};
+        QCOMPARE(headless::RigStallWatch::parseStealTicks(stat), expected);
+        // Old kernels without the steal column, and junk: a CPU with 0, never a crash.
+        QCOMPARE(headless::RigStallWatch::parseStealTicks("cpu0 1 2 3 4\n"), std::vector<std::uint64_t>{0});
+        QVERIFY(headless::RigStallWatch::parseStealTicks(QByteArray("\0\xff cpu", 6)).empty());
+        QVERIFY(headless::RigStallWatch::stealMessage(1, 40, 250).startsWith(
+            QLatin1String("machine stall: the host took 40 ms of CPU 1 from this virtual machine within 250 ms (steal time).")));
     }
 
     void message_countsSeveralHoldOffs_andNamesTheScheduling()
