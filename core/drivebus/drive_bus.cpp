@@ -1,5 +1,6 @@
 #include "core/drivebus/drive_bus.h"
 
+#include "core/drivebus/reply_match.h"
 #include "core/drivebus/serial_ports.h"
 
 #include <QLoggingCategory>
@@ -261,11 +262,22 @@ void DriveBus::handleReply(QModbusReply *reply, int index, quint64 generation, q
         else
             ++r.mismatches;
     }
+    bool lateAnswer = false; // the answer to an earlier request, not to this one
     switch (reply->error()) {
-    case QModbusDevice::NoError:
-        r.error = TransactionError::None;
-        r.unit = reply->result();
+    case QModbusDevice::NoError: {
+        const QString mismatch = replyMismatch(m_batch.value(index), reply->result());
+        if (mismatch.isEmpty()) {
+            r.error = TransactionError::None;
+            r.unit = reply->result();
+            break;
+        }
+        lateAnswer = true;
+        ++r.mismatches;
+        r.error = TransactionError::Protocol;
+        r.message = QStringLiteral("the answer does not fit the request (%1): a late answer to an earlier request").arg(mismatch);
+        qCWarning(lcDriveBus).noquote() << m_config.name << "drive" << m_config.drives.value(m_batch.value(index).drive).slaveId << r.message;
         break;
+    }
     case QModbusDevice::ProtocolError:
         r.error = TransactionError::Exception;
         r.exceptionCode = int(reply->rawResult().exceptionCode());
@@ -298,10 +310,11 @@ void DriveBus::handleReply(QModbusReply *reply, int index, quint64 generation, q
         // timeout without a command to the drives, in the middle of a move.
         if (auto *port = m_client->findChild<QSerialPort *>())
             port->clear(QSerialPort::Input);
-    } else if (r.error == TransactionError::Timeout && m_config.transport == BusTransport::RtuSerial && m_client) {
+    } else if ((r.error == TransactionError::Timeout || lateAnswer) && m_config.transport == BusTransport::RtuSerial && m_client) {
         // A late reply may still come, and Qt would take it for the next answer. Drop the client at
         // once (it buffers what it reads), wait one more timeout for the reply to land, then open a
-        // fresh client and flush the port's input before anything else is sent.
+        // fresh client and flush the port's input before anything else is sent. After a late answer
+        // the same: this request's own answer may be on its way, and it must not answer the next.
         destroyClient();
         QTimer::singleShot(m_config.timeoutMs, this, [this, index, r, transaction] {
             if (transaction == m_inFlight && replaceClient()) // else closed, or ended by the guard

@@ -11,7 +11,9 @@
 /// like the answer to the next request to that drive (two one-register reads are indistinguishable),
 /// and Qt's RTU client keeps such bytes and parses them as the next answer. Requests therefore go out
 /// one at a time, and after a timeout the RTU client is replaced by a fresh one on the same port
-/// before the next request: whatever the old one had buffered is gone with it
+/// before the next request: whatever the old one had buffered is gone with it. An answer later still
+/// (after that wait) is caught by its shape where it can be (reply_match.h: a read's register count, a
+/// write's echo), ends its transaction as a Protocol error and gets the same treatment
 /// (tests/integration/test_drive_bus_late_replies.cpp).
 ///
 /// Every transaction ends. Each one has a sequence number that every way of ending it (Qt's reply,

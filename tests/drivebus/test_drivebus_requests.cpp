@@ -1,7 +1,9 @@
 // Requests to Kinco drives: velocity in DEC, low word first, through direction and gear; positions
-// back to joint angles through the zero offset; counter unwrapping; bus configuration validation.
+// back to joint angles through the zero offset; counter unwrapping; bus configuration validation; an
+// answer whose shape does not fit its request (a late answer to another request).
 #include "core/drivebus/bus_config.h"
 #include "core/drivebus/kinco_requests.h"
+#include "core/drivebus/reply_match.h"
 
 #include <QTest>
 
@@ -111,6 +113,29 @@ private slots:
         QVERIFY(std::abs(physicalCycleLimit(bus) - 0.0412) < 0.0005); // drives-modbus.md: 41.2 ms
         bus.baud = 19200;
         QVERIFY(std::abs(physicalCycleLimit(bus) - 0.1083) < 0.001);  // 108.3 ms
+    }
+
+    void answerOfAnotherShape_doesNotFitTheRequest()
+    {
+        const Transaction status{Transaction::Kind::Read, 0, readStatuswordRequest()};
+        QModbusDataUnit answer = readStatuswordRequest();
+        answer.setValue(0, 0x0237);
+        QVERIFY(replyMismatch(status, answer).isEmpty());
+        // A position read's answer (two registers) taken for the statusword read's, as CI saw.
+        QModbusDataUnit twoRegisters(QModbusDataUnit::HoldingRegisters, answer.startAddress(), 2);
+        QCOMPARE(replyMismatch(status, twoRegisters), QStringLiteral("2 registers in the answer to a read of 1"));
+        const Transaction position{Transaction::Kind::Read, 0, readPositionRequest()};
+        QCOMPARE(replyMismatch(position, answer), QStringLiteral("1 register in the answer to a read of 2"));
+
+        const Transaction shutdown{Transaction::Kind::Write, 0, writeControlwordRequest(0x06)};
+        QVERIFY(replyMismatch(shutdown, writeControlwordRequest(0x06)).isEmpty());
+        QCOMPARE(replyMismatch(shutdown, writeControlwordRequest(0x0F)), QStringLiteral("an echo of value 0x000f for a write of 0x0006"));
+        QVERIFY(replyMismatch(shutdown, writeOperationModeRequest(3)).startsWith(QLatin1String("an echo of register ")));
+        DriveChannelConfig d;
+        const Transaction velocity{Transaction::Kind::Write, 0, writeVelocityRequest(d, 0.5)};
+        // FC10's echo: the first register and the count, no values.
+        QVERIFY(replyMismatch(velocity, QModbusDataUnit(QModbusDataUnit::HoldingRegisters, velocity.unit.startAddress(), 2)).isEmpty());
+        QVERIFY(!replyMismatch(velocity, QModbusDataUnit(QModbusDataUnit::HoldingRegisters, velocity.unit.startAddress(), 1)).isEmpty());
     }
 };
 
