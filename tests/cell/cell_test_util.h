@@ -2,8 +2,10 @@
 /// Helpers shared by the cell tests that run a whole cell in real time.
 
 #include "core/cell/cell_controller.h"
+#include "core/headless/virtual_cell.h"
 
 #include <QElapsedTimer>
+#include <QString>
 #include <QTest>
 
 namespace deltapick::celltest {
@@ -16,6 +18,16 @@ inline bool waitForState(cell::CellController *c, cell::CellState state, int ms)
     while (c->state() != state && t.elapsed() < ms)
         QTest::qWait(20);
     return c->state() == state;
+}
+
+/// A virtual cell for tests about the robot: practically no parts, its calibration kept in `directory`
+/// (a temporary one: nothing of the user's is read or written).
+inline headless::VirtualCellOptions robotCellOptions(const QString &directory)
+{
+    headless::VirtualCellOptions o;
+    o.partRate = 0.0001;
+    o.calibrationDirectory = directory + QStringLiteral("/calibration");
+    return o;
 }
 
 } // namespace deltapick::celltest

@@ -34,10 +34,8 @@ private slots:
     void init()
     {
         m_dir = std::make_unique<QTemporaryDir>();
-        headless::VirtualCellOptions o;
-        o.parts = 0;
-        o.partRate = 0.0001; // practically no parts: this is about the robot
-        o.calibrationDirectory = m_dir->path() + QStringLiteral("/calibration");
+        headless::VirtualCellOptions o = celltest::robotCellOptions(m_dir->path());
+        o.parts = 0; // and none at the start: this is about the robot
         m_cell = std::make_unique<headless::VirtualCell>(o);
         QString error;
         QVERIFY2(m_cell->open(&error), qPrintable(error));

@@ -1,6 +1,7 @@
 // Recovery on the virtual cell: recovering again and again lifts the tool to the safe height and no
 // further. Before the fix every recover() rose another 50 mm from wherever the tool was, and the fourth
 // or fifth ran into a joint limit ("trajectory refused"), after which the cell could only be restarted.
+#include "cell_test_util.h"
 #include "core/headless/virtual_cell.h"
 
 #include <QStandardPaths>
@@ -20,10 +21,7 @@ private slots:
     void repeatedRecovery_staysBelowTheSafeHeight()
     {
         QTemporaryDir dir;
-        headless::VirtualCellOptions o;
-        o.partRate = 0.0001;
-        o.calibrationDirectory = dir.path() + QStringLiteral("/calibration");
-        headless::VirtualCell vc(o);
+        headless::VirtualCell vc(celltest::robotCellOptions(dir.path()));
         QString error;
         QVERIFY2(vc.open(&error), qPrintable(error));
         auto *c = vc.cell();

@@ -83,10 +83,7 @@ private slots:
         // both due; the answers are there, so no bus is lost and nothing faults (before: "bus 1 lost: no
         // result within 350 ms", and the drives on the closed bus kept their last command meanwhile).
         QTemporaryDir dir;
-        headless::VirtualCellOptions o;
-        o.partRate = 0.0001;
-        o.calibrationDirectory = dir.path() + QStringLiteral("/calibration");
-        headless::VirtualCell vc(o);
+        headless::VirtualCell vc(celltest::robotCellOptions(dir.path()));
         QString error;
         QVERIFY2(vc.open(&error), qPrintable(error));
         auto *c = vc.cell();
