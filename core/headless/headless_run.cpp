@@ -18,6 +18,9 @@
 #include <map>
 
 Q_LOGGING_CATEGORY(lcHeadless, "deltapick.headless")
+// The rig's encoder against the conveyor clock every 100 ms (36 000 lines an hour): off unless asked for,
+// QT_LOGGING_RULES="deltapick.headless.encoder.debug=true".
+Q_LOGGING_CATEGORY(lcEncoder, "deltapick.headless.encoder", QtInfoMsg)
 
 namespace deltapick::headless {
 namespace {
@@ -320,11 +323,11 @@ HeadlessReport runHeadless(const HeadlessOptions &o, QTextStream &out)
     poll.setInterval(100);
     QObject::connect(&poll, &QTimer::timeout, [&] {
         const auto truth = rig->groundTruth();
-        if (lcHeadless().isDebugEnabled()) {
+        if (lcEncoder().isDebugEnabled()) {
             std::int64_t count = 0;
             rig->withCell([&](rig::CellWorld &w) { count = w.encoderCount().value_or(0); });
             const double now = vision::steadyNow();
-            qCDebug(lcHeadless, "encoder: rig %lld, IO-board clock %.0f (speed %.0f counts/s)", static_cast<long long>(count),
+            qCDebug(lcEncoder, "encoder: rig %lld, IO-board clock %.0f (speed %.0f counts/s)", static_cast<long long>(count),
                     vc.conveyorClock()->countsAt(now), vc.conveyorClock()->speed());
         }
         const bool allGone = o.duration <= 0 && truth.parts.spawned >= o.cell.parts
