@@ -1,5 +1,7 @@
 #include "core/headless/cell_assembly.h"
 
+#include "core/files/atomic_file.h"
+
 #include <QDateTime>
 
 namespace deltapick::headless {
@@ -30,8 +32,36 @@ std::vector<vision::ColourClass> CellAssembly::colourClasses() const
     return s.params ? s.params->classes : std::vector<vision::ColourClass>{};
 }
 
+void CellAssembly::startFaultRecorder(const QString &directory)
+{
+    if (!m_motion || !m_cell)
+        return;
+    control::FaultRecorder::Options o;
+    o.directory = directory.isEmpty() ? files::userDataDirectory() + QStringLiteral("/fault-recordings") : directory;
+    m_faultRecorder = std::make_unique<control::FaultRecorder>(m_motion->telemetry(), o);
+    // The state, not faultRaised(): that also carries refused commands ("enable needs connected ..."),
+    // which are no faults and moved nothing.
+    if (auto *controller = m_motion->controller())
+        connect(controller, &control::MotionController::stateChanged, m_faultRecorder.get(),
+                [recorder = m_faultRecorder.get()](control::MotionState state, const QString &reason) {
+                    if (state == control::MotionState::Fault || state == control::MotionState::EStop)
+                        recorder->onFault(reason);
+                });
+    auto *cell = m_cell.get();
+    connect(m_faultRecorder.get(), &control::FaultRecorder::recorded, cell, [cell](const QString &path, const QString &reason) {
+        emit cell->alarm(QStringLiteral("motion"), QStringLiteral("info"),
+                         QStringLiteral("the joints' telemetry around \"%1\" is recorded in %2").arg(reason, path));
+    });
+    connect(m_faultRecorder.get(), &control::FaultRecorder::failed, cell, [cell](const QString &error) {
+        emit cell->alarm(QStringLiteral("motion"), QStringLiteral("warning"), QStringLiteral("fault recording: %1").arg(error));
+    });
+}
+
 void CellAssembly::closeDevices()
 {
+    if (m_faultRecorder)
+        m_faultRecorder->flush(); // a fault just before closing is recorded too
+    m_faultRecorder.reset();
     m_cell.reset();
     if (m_vision)
         m_vision->stop();

@@ -7,6 +7,7 @@
 /// except through isSimulated() and devicesDescription(), which every figure shown is labelled with.
 
 #include "core/cell/cell_controller.h"
+#include "core/control/fault_recorder.h"
 #include "core/control/motion_thread.h"
 #include "core/io/serial_io_board.h"
 #include "core/production/production_db.h"
@@ -53,6 +54,8 @@ public:
     [[nodiscard]] vision::CaptureWorker *capture() const { return m_capture.get(); }
     [[nodiscard]] vision::VisionWorker *vision() const { return m_vision.get(); }
     [[nodiscard]] production::ProductionDb *database() const { return m_db.get(); }
+    /// The motion faults' flight recorder (recorded(path, reason) after each fault); null before open().
+    [[nodiscard]] control::FaultRecorder *faultRecorder() const { return m_faultRecorder.get(); }
     [[nodiscard]] const std::shared_ptr<cell::ConveyorClock> &conveyorClock() const { return m_clock; }
     /// The detector's settings, shared with the vision thread (thread-safe; live colour tuning).
     [[nodiscard]] const std::shared_ptr<vision::DetectorSettings> &detectorSettings() const { return m_detector; }
@@ -69,6 +72,10 @@ protected:
     /// Opens the production database at `path` ("" = none), starts a run and records every decided
     /// part, alarm and state change of the cell into it.
     bool openDatabase(const QString &path, const QString &label, const QJsonObject &settings, QString *error);
+    /// Records the motion controller's telemetry around each fault (its state Fault or EStop) into `directory` ("" =
+    /// files::userDataDirectory()/fault-recordings) and tells the operator where, in an info alarm of
+    /// the cell (control/fault_recorder.h). Call once the motion thread and the cell exist.
+    void startFaultRecorder(const QString &directory);
     /// Everything but the database and what the derived class owns besides, in the safe order.
     void closeDevices();
     void closeDatabase();
@@ -84,6 +91,7 @@ protected:
     std::unique_ptr<vision::VisionWorker> m_vision;
     std::unique_ptr<cell::CellController> m_cell;
     std::unique_ptr<production::ProductionDb> m_db;
+    std::unique_ptr<control::FaultRecorder> m_faultRecorder;
     qint64 m_runId = 0;
 
 private:

@@ -124,6 +124,7 @@ bool HardwareCell::open(QString *error)
     cell::CellDevices devices{m_motion.get(), m_io.get(), m_capture.get(), m_vision.get(), m_clock, missing};
     m_cell = std::make_unique<cell::CellController>(cc, devices, kin,
                                                     motion::JointLimits::from(cfg.driveTrain));
+    startFaultRecorder(QString());
     const QJsonObject settings{{QStringLiteral("beltSpeed"), cfg.cell.beltSpeed},
                                {QStringLiteral("rig"), QStringLiteral("hardware")},
                                {QStringLiteral("devices"), devicesDescription()}};

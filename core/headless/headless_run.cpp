@@ -203,6 +203,10 @@ HeadlessReport runHeadless(const HeadlessOptions &o, QTextStream &out)
             lastStall = message;
         }
     });
+    if (auto *recorder = vc.faultRecorder())
+        QObject::connect(recorder, &control::FaultRecorder::recorded, [](const QString &path, const QString &reason) {
+            qCInfo(lcHeadless).noquote() << QStringLiteral("fault recording: %1 (%2)").arg(path, reason);
+        });
     QStringList transitions;
     QObject::connect(cell, &cell::CellController::partDecided, [&](const cell::PartEvent &e) { events.push_back(e); });
     QObject::connect(cell, &cell::CellController::frameLatency, [&](double s) { frameLatency.push_back(s); });

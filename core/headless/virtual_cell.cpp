@@ -102,6 +102,7 @@ bool VirtualCell::open(QString *error)
     cell::CellDevices devices{m_motion.get(), m_io.get(), m_capture.get(), m_vision.get(), m_clock, QString()};
     m_cell = std::make_unique<cell::CellController>(cellConfig(), devices, kinematics::DeltaKinematics(rc.geometry),
                                                     motion::JointLimits::from(mc.driveTrain));
+    startFaultRecorder(m_options.faultRecordingDirectory);
     connect(m_stallWatch.get(), &RigStallWatch::stalled, m_cell.get(), [cell = m_cell.get()](std::uint64_t, double, const QString &message) {
         emit cell->alarm(QStringLiteral("virtual rig"), QStringLiteral("warning"), message);
     });

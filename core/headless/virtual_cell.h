@@ -29,6 +29,7 @@ struct VirtualCellOptions
     rig::BusTopology topology = rig::BusTopology::BusPerDrive;
     QString calibrationDirectory;    ///< empty: files::userDataDirectory()/virtual-cell-calibration
     QString databasePath;            ///< empty: no database
+    QString faultRecordingDirectory; ///< empty: files::userDataDirectory()/fault-recordings
     bool keepImages = false;         ///< vision results carry their frame (the GUI's live view)
     /// Frame rate of the rendered camera [1/s]; 0: the rig's camera (30 fps). Lower it where rendering and
     /// vision do not keep up (an ASan build on two cores, docs/reliability.md "## Soak").

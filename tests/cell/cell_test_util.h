@@ -20,13 +20,14 @@ inline bool waitForState(cell::CellController *c, cell::CellState state, int ms)
     return c->state() == state;
 }
 
-/// A virtual cell for tests about the robot: practically no parts, its calibration kept in `directory`
-/// (a temporary one: nothing of the user's is read or written).
+/// A virtual cell for tests about the robot: practically no parts, its calibration and fault recordings
+/// kept in `directory` (a temporary one: nothing of the user's is read or written).
 inline headless::VirtualCellOptions robotCellOptions(const QString &directory)
 {
     headless::VirtualCellOptions o;
     o.partRate = 0.0001;
     o.calibrationDirectory = directory + QStringLiteral("/calibration");
+    o.faultRecordingDirectory = directory + QStringLiteral("/fault-recordings");
     return o;
 }
 

@@ -1,6 +1,6 @@
 foreach(name joint_controller joint_limiter telemetry_ring cycle_statistics)
   deltapick_add_test(NAME test_${name} SOURCES test_${name}.cpp LIBS deltapick::control LABELS unit)
 endforeach()
-foreach(name telemetry_csv emergency_frames motion_thread_scheduling)
+foreach(name telemetry_csv fault_recorder emergency_frames motion_thread_scheduling)
   deltapick_add_test(NAME test_${name} SOURCES test_${name}.cpp LIBS deltapick::control LABELS unit TIMEOUT 60)
 endforeach()
