@@ -117,15 +117,22 @@ private slots:
         o.cell.calibrationDirectory = dir.path() + QStringLiteral("/calibration");
         o.duration = 22.0;
         o.recoverMachineStalls = true;
-        QVERIFY(QProcess::startDetached(QStringLiteral("sh"), {QStringLiteral("-c"),
-            QStringLiteral("sleep 10; kill -STOP %1; sleep 0.4; kill -CONT %1; sleep 6; kill -STOP %1; sleep 0.4; kill -CONT %1")
-                .arg(::getpid())}));
+        // The stops count from the moment the cell is built (the rig runs by then), not from the call:
+        // CI once took so long to start that the first stop, 10 s after the call, came before the rig's
+        // plant ran ("the stops were not seen as machine stalls").
+        bool stopsStarted = false;
+        o.cell.tuneCell = [&stopsStarted](cell::CellConfig &) {
+            stopsStarted = QProcess::startDetached(QStringLiteral("sh"), {QStringLiteral("-c"),
+                QStringLiteral("sleep 5; kill -STOP %1; sleep 0.4; kill -CONT %1; sleep 6; kill -STOP %1; sleep 0.4; kill -CONT %1")
+                    .arg(::getpid())});
+        };
         QString text;
         QTextStream out(&text);
         const headless::HeadlessReport r = headless::runHeadless(o, out);
         out.flush();
         qInfo().noquote() << text;
         QVERIFY2(r.error.isEmpty(), qPrintable(r.error));
+        QVERIFY(stopsStarted);
         QVERIFY2(r.json.value(QStringLiteral("machine_stalls")).toInt() >= 2, "the stops were not seen as machine stalls");
         QCOMPARE(r.unsafeEvents, std::uint64_t(0));
         QCOMPARE(r.machineStallFaultsRecovered, r.machineStallFaults);
