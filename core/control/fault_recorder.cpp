@@ -15,9 +15,11 @@ namespace deltapick::control {
 FaultRecorder::FaultRecorder(std::shared_ptr<const TelemetryBuffer> ring, Options options, QObject *parent)
     : QObject(parent), m_ring(std::move(ring)), m_options(std::move(options))
 {
-    if (!(m_options.before > 0.0) || !std::isfinite(m_options.before))
+    // NaN, negative or absurd values fall back to the defaults (a wait beyond a minute would also
+    // overflow the timer's milliseconds).
+    if (!(m_options.before > 0.0 && m_options.before <= 3600.0))
         m_options.before = 10.0;
-    if (!(m_options.after >= 0.0) || !std::isfinite(m_options.after))
+    if (!(m_options.after >= 0.0 && m_options.after <= 60.0))
         m_options.after = 1.0;
     m_options.keep = std::max(1, m_options.keep);
     m_delay.setSingleShot(true);
@@ -52,7 +54,8 @@ void FaultRecorder::write()
         return;
     }
     const double from = samples.back().time - m_options.before - m_options.after;
-    samples.erase(samples.begin(), std::find_if(samples.begin(), samples.end(), [from](const TelemetrySample &s) { return s.time >= from; }));
+    if (std::isfinite(from)) // else (a sample without a time) the whole ring, rather than nothing
+        samples.erase(samples.begin(), std::find_if(samples.begin(), samples.end(), [from](const TelemetrySample &s) { return s.time >= from; }));
     if (!QDir().mkpath(m_options.directory)) {
         emit failed(QStringLiteral("cannot create the fault recordings' folder %1").arg(m_options.directory));
         return;

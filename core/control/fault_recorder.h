@@ -1,5 +1,6 @@
 #pragma once
-/// The motion controller's flight recorder. When the controller raises a fault, the telemetry of the
+/// The motion controller's flight recorder. On onFault() (the cell assembly calls it when the controller
+/// enters Fault or EStop), the telemetry of the
 /// cycles before it and of the stop after it goes to `<directory>/fault-<UTC date and time>.csv`, in the
 /// columns of the telemetry export (telemetry_csv.h: desired and measured joints, errors, commands,
 /// cycle periods), written atomically. An integrator reads in it what the joints did before a following

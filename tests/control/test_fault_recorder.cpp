@@ -145,6 +145,10 @@ private slots:
         QVERIFY(nothing.wait(2000));
         QVERIFY(nothing.first().at(0).toString().contains(QLatin1String("no telemetry")));
         // A broken option does not make it record nothing or forever.
+        FaultRecorder huge(ringOf(1.0), {dir.path(), 1e300, 1e300, 20}); // a wait of 1e300 s would overflow the timer
+        QSignalSpy hugeRecorded(&huge, &FaultRecorder::recorded);
+        huge.onFault(QStringLiteral("following error"));
+        QVERIFY(hugeRecorded.wait(3000));
         FaultRecorder odd(ringOf(1.0), {dir.path(), std::nan(""), -1.0, 0});
         QSignalSpy oddRecorded(&odd, &FaultRecorder::recorded);
         odd.onFault(QString());
