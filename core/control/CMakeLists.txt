@@ -4,6 +4,7 @@ deltapick_add_core_library(control
     joint_limiter.h joint_limiter.cpp
     telemetry_ring.h
     cycle_statistics.h cycle_statistics.cpp
+    cycle_time_split.h cycle_time_split.cpp
     motion_types.h motion_types.cpp
     drive_commands.h drive_commands.cpp
     motion_controller.h motion_controller.cpp motion_controller_commands.cpp motion_controller_util.h

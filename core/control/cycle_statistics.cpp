@@ -29,6 +29,14 @@ void CycleStatisticsWindow::addErrors(std::uint64_t comm, std::uint64_t crc, std
     m_totals.timeouts += timeouts;
 }
 
+void CycleStatisticsWindow::addHeldOff(double wait)
+{
+    if (!(wait > 0.0) || !std::isfinite(wait))
+        return;
+    ++m_totals.heldOffCycles;
+    m_totals.longestHeldOff = std::max(m_totals.longestHeldOff, wait);
+}
+
 void CycleStatisticsWindow::reset()
 {
     m_periods.clear();

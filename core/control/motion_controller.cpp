@@ -307,11 +307,20 @@ void MotionController::processReads()
     m_lastPeriod = period;
     // A cycle that carried a device-control sequence is long by design; the statistics describe the
     // cyclic traffic only.
+    m_lastSplit = m_timeAccount.sample(steadyNs());
     if (period > 0.0 && !m_sequenceInCycle) {
         m_stats.addPeriod(period);
-        if (period > kLateCyclePeriod)
-            qCWarning(lcMotion, "late control cycle: %.0f ms since the previous sample (state %s)", period * 1e3,
-                      motionStateName(m_state));
+        if (period > kLateCyclePeriod) {
+            const QString split = describeSplit(m_lastSplit);
+            qCWarning(lcMotion, "late control cycle: %.0f ms since the previous sample (state %s)%s", period * 1e3,
+                      motionStateName(m_state), split.isEmpty() ? "" : qPrintable(QStringLiteral("; ") + split));
+        }
+    }
+    if (heldOff(m_lastSplit)) { // a device-control cycle too: its drives ran on meanwhile as well
+        m_stats.addHeldOff(m_lastSplit.wait);
+        const QString message = heldOffMessage(m_lastSplit);
+        qCWarning(lcMotion).noquote() << message;
+        emit machineStall(message);
     }
     m_sequenceInCycle = false;
 
@@ -495,9 +504,11 @@ void MotionController::computeCommands(double period)
             }
         if (m_config.followingErrorLimit > 0.0 && followingError > m_config.followingErrorLimit) {
             // A late cycle is the likeliest cause on a loaded PC: the drives ran on at the last command.
-            const QString late = m_lastPeriod > kLateCyclePeriod
-                                     ? QStringLiteral(", after a control cycle of %1 ms").arg(m_lastPeriod * 1e3, 0, 'f', 0)
-                                     : QString();
+            QString late = m_lastPeriod > kLateCyclePeriod
+                               ? QStringLiteral(", after a control cycle of %1 ms").arg(m_lastPeriod * 1e3, 0, 'f', 0)
+                               : QString();
+            if (!late.isEmpty() && heldOff(m_lastSplit))
+                late += QStringLiteral(" in which this PC held the motion thread off for %1 ms").arg(m_lastSplit.wait * 1e3, 0, 'f', 0);
             raiseFault(QStringLiteral("following error on joint %1: %2 rad (limit %3 rad)%4")
                            .arg(joint + 1).arg(qd[joint] - m_q[joint], 0, 'f', 4).arg(m_config.followingErrorLimit, 0, 'f', 3)
                            .arg(late),

@@ -13,6 +13,7 @@
 /// shutdown() leave every reachable drive at zero speed and disabled.
 
 #include "core/control/cycle_statistics.h"
+#include "core/control/cycle_time_split.h"
 #include "core/control/joint_controller.h"
 #include "core/control/joint_limiter.h"
 #include "core/control/motion_types.h"
@@ -102,6 +103,9 @@ signals:
     void referencedOffsets(const QVector<QVector<qint64>> &offsets);
     void statisticsUpdated(const deltapick::control::CycleStatistics &statistics);
     void jogLimited(const QString &message);
+    /// This PC held the motion thread off, ready to run, for more than kHeldOffReport in one cycle
+    /// (cycle_time_split.h); `message` starts with "machine stall:".
+    void machineStall(const QString &message);
 
 private:
     struct DriveRuntime
@@ -163,6 +167,8 @@ private:
     quint64 m_token = 0;
     std::uint64_t m_cycle = 0;
     double m_lastPeriod = 0.0; ///< this cycle's sample-to-sample period [s] (telemetry)
+    CycleTimeAccount m_timeAccount; ///< where the thread's time went between two cycles
+    CycleTimeSplit m_lastSplit;     ///< ... in this cycle
     bool m_referenced = false;
     std::int64_t m_startNs = 0; ///< steady clock at construction [ns]
     QTimer m_cycleTimer;

@@ -87,6 +87,8 @@ struct CycleStatistics
     // Since the start (the figures above describe the last window of cycles only):
     double longestPeriod = 0.0;     ///< [s] the longest period
     std::uint64_t lateCycles = 0;   ///< periods longer than kLateCyclePeriod
+    std::uint64_t heldOffCycles = 0; ///< cycles in which this PC held the thread off > kHeldOffReport (cycle_time_split.h)
+    double longestHeldOff = 0.0;     ///< [s] the longest of those waits for a CPU
     std::uint64_t commErrors = 0;
     std::uint64_t crcErrors = 0;
     std::uint64_t timeouts = 0;

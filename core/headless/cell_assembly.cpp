@@ -57,6 +57,16 @@ void CellAssembly::startFaultRecorder(const QString &directory)
     });
 }
 
+void CellAssembly::raiseMotionStalls()
+{
+    if (!m_motion || !m_cell)
+        return;
+    if (auto *controller = m_motion->controller())
+        connect(controller, &control::MotionController::machineStall, m_cell.get(), [cell = m_cell.get()](const QString &message) {
+            emit cell->alarm(QStringLiteral("motion"), QStringLiteral("warning"), message);
+        });
+}
+
 void CellAssembly::closeDevices()
 {
     if (m_faultRecorder)

@@ -76,6 +76,9 @@ protected:
     /// files::userDataDirectory()/fault-recordings) and tells the operator where, in an info alarm of
     /// the cell (control/fault_recorder.h). Call once the motion thread and the cell exist.
     void startFaultRecorder(const QString &directory);
+    /// Raises the motion thread's machine-stall reports (MotionController::machineStall) as warnings
+    /// of the cell, source "motion". Call once the motion thread and the cell exist.
+    void raiseMotionStalls();
     /// Everything but the database and what the derived class owns besides, in the safe order.
     void closeDevices();
     void closeDatabase();

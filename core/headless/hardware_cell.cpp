@@ -125,6 +125,7 @@ bool HardwareCell::open(QString *error)
     m_cell = std::make_unique<cell::CellController>(cc, devices, kin,
                                                     motion::JointLimits::from(cfg.driveTrain));
     startFaultRecorder(QString());
+    raiseMotionStalls();
     const QJsonObject settings{{QStringLiteral("beltSpeed"), cfg.cell.beltSpeed},
                                {QStringLiteral("rig"), QStringLiteral("hardware")},
                                {QStringLiteral("devices"), devicesDescription()}};

@@ -198,7 +198,9 @@ HeadlessReport runHeadless(const HeadlessOptions &o, QTextStream &out)
     bool checkingStall = false;   ///< a fault waits for a stall report
     bool recoveringStall = false; ///< a fault after a machine stall is being recovered from
     QObject::connect(cell, &cell::CellController::alarm, [&](const QString &source, const QString &, const QString &message) {
-        if (source == QLatin1String("virtual rig") && message.startsWith(QLatin1String("machine stall:"))) {
+        // The rig's reports (its plant held off, host steal time) and the motion thread's (held off
+        // while ready to run: control/cycle_time_split.h).
+        if ((source == QLatin1String("virtual rig") || source == QLatin1String("motion")) && message.startsWith(QLatin1String("machine stall:"))) {
             lastStallAt = vision::steadyNow();
             lastStall = message;
         }
@@ -457,6 +459,10 @@ HeadlessReport runHeadless(const HeadlessOptions &o, QTextStream &out)
                .arg(rig->maxLag() * 1e3, 0, 'f', 1);
     out << QStringLiteral("  machine stalls (plant held off > 25 ms) %1, host steal > 30 ms on a CPU %2 times (this PC's timing: docs/reliability.md)\n")
                .arg(rig->holdOffs()).arg(vc.hostStealReports());
+    out << QStringLiteral("  rig bus threads held off > 25 ms    %1 times, the latest up to %2 ms (ready to run, not run by this PC)\n")
+               .arg(rig->busHoldOffs()).arg(rig->lastBusHoldOff() * 1e3, 0, 'f', 0);
+    out << QStringLiteral("  motion thread held off > %1 ms      %2 cycles, longest %3 ms (ready to run, not run by this PC)\n")
+               .arg(control::kHeldOffReport * 1e3, 0, 'f', 0).arg(motionStats.heldOffCycles).arg(motionStats.longestHeldOff * 1e3, 0, 'f', 0);
     const platform::SchedulingResult motionScheduling = vc.motion()->scheduling();
     out << QStringLiteral("  scheduling: motion / rig threads    %1 / %2\n")
                .arg(QString::fromStdString(motionScheduling.description).section(QLatin1Char(':'), 0, 0),
@@ -541,9 +547,12 @@ HeadlessReport runHeadless(const HeadlessOptions &o, QTextStream &out)
         {QStringLiteral("rig_max_lag_ms"), rig->maxLag() * 1e3},
         {QStringLiteral("machine_stalls"), qint64(rig->holdOffs())},
         {QStringLiteral("host_steal_reports"), qint64(vc.hostStealReports())},
+        {QStringLiteral("rig_bus_held_off"), qint64(rig->busHoldOffs())},
         {QStringLiteral("machine_stall_faults"), stallFaultJson},
         {QStringLiteral("control_cycle_longest_ms"), motionStats.longestPeriod * 1e3},
         {QStringLiteral("control_late_cycles"), qint64(motionStats.lateCycles)},
+        {QStringLiteral("motion_held_off_cycles"), qint64(motionStats.heldOffCycles)},
+        {QStringLiteral("motion_longest_held_off_ms"), motionStats.longestHeldOff * 1e3},
         {QStringLiteral("motion_thread_realtime"), motionScheduling.realTime},
         {QStringLiteral("rig_threads_realtime"), rig->realTime()},
         {QStringLiteral("crc_errors"), qint64(motionStats.crcErrors)},

@@ -22,6 +22,7 @@ RigStallWatch::RigStallWatch(const rig::VirtualRig &rig, QObject *parent)
     , m_rig(rig)
 {
     m_reported = m_rig.holdOffs();
+    m_reportedBus = m_rig.busHoldOffs();
     checkSteal(); // the baseline
     m_timer.setInterval(250);
     connect(&m_timer, &QTimer::timeout, this, &RigStallWatch::check);
@@ -31,6 +32,17 @@ RigStallWatch::RigStallWatch(const rig::VirtualRig &rig, QObject *parent)
 void RigStallWatch::check()
 {
     checkSteal();
+    const std::uint64_t bus = m_rig.busHoldOffs();
+    if (bus < m_reportedBus) // the rig was restarted
+        m_reportedBus = 0;
+    if (bus != m_reportedBus) {
+        const std::uint64_t fresh = bus - m_reportedBus;
+        m_reportedBus = bus;
+        const double longest = m_rig.lastBusHoldOff();
+        const QString text = busMessage(fresh, longest);
+        qCWarning(lcRig).noquote() << text;
+        emit stalled(fresh, longest, text);
+    }
     const std::uint64_t total = m_rig.holdOffs();
     if (total < m_reported) // the rig was restarted: its count began again
         m_reported = 0;
@@ -93,6 +105,16 @@ QString RigStallWatch::stealMessage(int cpu, double ms, double windowMs)
                           "(steal time). Threads on that CPU did not run meanwhile: a following error or drive "
                           "watchdog that follows is this PC's timing, not the cell's (docs/reliability.md)")
         .arg(ms, 0, 'f', 0).arg(cpu).arg(windowMs, 0, 'f', 0);
+}
+
+QString RigStallWatch::busMessage(std::uint64_t newHoldOffs, double longest)
+{
+    const QString times = newHoldOffs == 1 ? QString() : QStringLiteral(" (%1 times since the last report)").arg(newHoldOffs);
+    return QStringLiteral("machine stall: this PC did not run a drive bus thread of the virtual rig for %1 ms although "
+                          "it was ready to run%2. Its drives' replies went late meanwhile: a drive timeout or following "
+                          "error that follows is this PC's timing, not the cell's (docs/reliability.md)")
+        .arg(longest * 1e3, 0, 'f', 0)
+        .arg(times);
 }
 
 QString RigStallWatch::message(std::uint64_t newHoldOffs, double longest, bool realTime)

@@ -10,6 +10,10 @@
 /// category that starts with "machine stall:" (tests/run-retrying-machine-stalls.sh looks for it), and
 /// the stalled() signal, which the virtual cell raises as an alarm.
 ///
+/// The rig's drive bus threads (SCHED_FIFO too) count the times they were ready to answer and not run
+/// for more than 25 ms (RtuBusServer::holdOffs()); those are reported the same way ("machine stall: this
+/// PC did not run a drive bus thread ...").
+///
 /// In a virtual machine the host can also hold off one virtual CPU while the other runs the plant on
 /// time: the product's threads on the first stop, the rig does not see it. The kernel counts that time
 /// as steal time (/proc/stat). More than 30 ms of it on one CPU between two checks is reported the same
@@ -38,7 +42,7 @@ public:
 
     /// Reports hold-offs not reported yet, now (call before stopping the rig: it forgets them).
     void check();
-    /// Hold-offs reported so far.
+    /// Hold-offs of the plant reported so far.
     [[nodiscard]] std::uint64_t reported() const { return m_reported; }
     /// Reports of steal time beyond the threshold so far.
     [[nodiscard]] std::uint64_t stealReports() const { return m_stealReports; }
@@ -50,6 +54,8 @@ public:
 
     /// The operator message of one report, e.g. for a hold-off of 0.143 s.
     [[nodiscard]] static QString message(std::uint64_t newHoldOffs, double longest, bool realTime);
+    /// The operator message of bus-thread hold-offs, the latest `longest` [s] long.
+    [[nodiscard]] static QString busMessage(std::uint64_t newHoldOffs, double longest);
     /// The report of `ms` of steal time on CPU `cpu` within `windowMs`.
     [[nodiscard]] static QString stealMessage(int cpu, double ms, double windowMs);
 
@@ -64,6 +70,7 @@ private:
     const rig::VirtualRig &m_rig;
     QTimer m_timer;
     std::uint64_t m_reported = 0;
+    std::uint64_t m_reportedBus = 0;
     std::uint64_t m_stealReports = 0;
     std::vector<std::uint64_t> m_steal; ///< at the last check
     qint64 m_stealReadAt = 0;           ///< [ms] steady, the last read

@@ -103,6 +103,7 @@ bool VirtualCell::open(QString *error)
     m_cell = std::make_unique<cell::CellController>(cellConfig(), devices, kinematics::DeltaKinematics(rc.geometry),
                                                     motion::JointLimits::from(mc.driveTrain));
     startFaultRecorder(m_options.faultRecordingDirectory);
+    raiseMotionStalls();
     connect(m_stallWatch.get(), &RigStallWatch::stalled, m_cell.get(), [cell = m_cell.get()](std::uint64_t, double, const QString &message) {
         emit cell->alarm(QStringLiteral("virtual rig"), QStringLiteral("warning"), message);
     });

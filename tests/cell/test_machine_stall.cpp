@@ -164,6 +164,10 @@ private slots:
         QVERIFY(one.contains(QLatin1String("(SCHED_FIFO) for 143 ms.")));
         const QString three = headless::RigStallWatch::message(3, 0.05, false);
         QVERIFY(three.contains(QLatin1String("(normal scheduling) for 50 ms (3 times since the last report).")));
+        QVERIFY(headless::RigStallWatch::busMessage(1, 0.0714)
+                    .startsWith(QLatin1String("machine stall: this PC did not run a drive bus thread of the virtual rig for 71 ms "
+                                              "although it was ready to run. ")));
+        QVERIFY(headless::RigStallWatch::busMessage(2, 0.03).contains(QLatin1String("for 30 ms although it was ready to run (2 times since the last report).")));
     }
 };
 

@@ -3,12 +3,20 @@
 #include "rig_fixture.h"
 
 #include "core/drives/kinco_registers.h"
+#include "realtime_probe.h"
 
 #include <QStandardPaths>
 
-#include <algorithm>
-#include <vector>
 #include <QThread>
+
+#include <pthread.h>
+#include <sched.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <thread>
+#include <vector>
 
 using namespace deltapick;
 using namespace deltapick::testing;
@@ -299,6 +307,50 @@ private slots:
         QVERIFY(f.waitFor(MotionState::Connected, 5000)); // the reconnect timer opens the bus again
         f.thread->invoke([](control::MotionController &c) { c.enableDrives(); });
         QVERIFY(f.waitFor(MotionState::Enabled, 3000));
+    }
+
+    void heldOffMotionThread_isReportedAsAMachineStall()
+    {
+        // A SCHED_FIFO thread above the motion thread's priority spins 150 ms on the one CPU the motion
+        // thread may use: the motion thread is ready and not run, and says so (cycle_time_split.h).
+        if (!test::realTimeAllowed(50) || std::thread::hardware_concurrency() < 2)
+            QSKIP("needs SCHED_FIFO 50 and two CPUs (the rig runs on the other)");
+        RigFixture f;
+        QVERIFY2(f.ok, qPrintable(f.error));
+        QVERIFY(f.bringUp());
+        QSignalSpy stalls(f.controller, &control::MotionController::machineStall);
+        std::atomic<int> pinned{-1};
+        f.thread->invoke([&pinned](control::MotionController &) {
+            cpu_set_t set;
+            CPU_ZERO(&set);
+            CPU_SET(0, &set);
+            pinned = pthread_setaffinity_np(pthread_self(), sizeof set, &set);
+        });
+        QVERIFY(QTest::qWaitFor([&] { return pinned.load() >= 0; }, 2000));
+        QCOMPARE(pinned.load(), 0);
+        QTest::qWait(300); // cycles on CPU 0
+        QCOMPARE(stalls.count(), 0);
+        std::thread hog([] {
+            cpu_set_t set;
+            CPU_ZERO(&set);
+            CPU_SET(0, &set);
+            pthread_setaffinity_np(pthread_self(), sizeof set, &set);
+            sched_param p{};
+            p.sched_priority = 50;
+            sched_setscheduler(0, SCHED_FIFO, &p);
+            const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(150);
+            while (std::chrono::steady_clock::now() < until) {
+            }
+        });
+        hog.join();
+        QVERIFY(QTest::qWaitFor([&] { return stalls.count() > 0; }, 3000));
+        const QString message = stalls.first().at(0).toString();
+        QVERIFY2(message.startsWith(QLatin1String("machine stall: this PC did not run the motion thread for ")), qPrintable(message));
+        control::CycleStatistics s;
+        QMetaObject::invokeMethod(f.controller, [&] { s = f.controller->statistics(); }, Qt::BlockingQueuedConnection);
+        QVERIFY(s.heldOffCycles >= 1);
+        QVERIFY2(s.longestHeldOff > 0.1, qPrintable(QString::number(s.longestHeldOff)));
+        QVERIFY(s.longestHeldOff < 1.0);
     }
 
     void blockedGuiThread_doesNotStopTheControlLoop()

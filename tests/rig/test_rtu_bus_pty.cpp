@@ -10,15 +10,21 @@
 #include "core/rig/bus/bus_topology.h"
 #include "core/rig/bus/rtu_bus_server.h"
 #include "core/rig/drive/drive_bench.h"
+#include "realtime_probe.h"
 
 #include <QDir>
 #include <QTest>
 
+#include <sched.h>
+#include <sys/syscall.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cmath>
 #include <filesystem>
 #include <memory>
+#include <string>
+#include <thread>
 #include <vector>
 
 using namespace deltapick;
@@ -338,6 +344,56 @@ private slots:
         QVERIFY2(fast.elapsedMs < 60.0, qPrintable(QString::number(fast.elapsedMs)));
         QVERIFY(rig.bus->statistics().latencySpikes == 1);
         QVERIFY(rig.bus->statistics().swallowed == 2);
+    }
+
+    void servingThreadHeldOff_isCounted()
+    {
+        // Every other thread of this process on CPU 0, the test's on CPU 1; a SCHED_FIFO thread spins
+        // 150 ms on CPU 0 while a request arrives: the serving thread is ready and not run, and counts it.
+        if (!deltapick::test::realTimeAllowed(50) || std::thread::hardware_concurrency() < 2)
+            QSKIP("needs SCHED_FIFO 50 and two CPUs");
+        PtyRig rig;
+        QVERIFY(readHolding(*rig.client, 1, reg(RegisterId::Statusword), 1).ok());
+        QCOMPARE(rig.bus->holdOffs(), std::uint64_t(0));
+        cpu_set_t cpu0, cpu1;
+        CPU_ZERO(&cpu0);
+        CPU_SET(0, &cpu0);
+        CPU_ZERO(&cpu1);
+        CPU_SET(1, &cpu1);
+        cpu_set_t all;
+        QCOMPARE(sched_getaffinity(0, sizeof all, &all), 0);
+        const auto pinAll = [](const cpu_set_t *self, const cpu_set_t &others) {
+            const pid_t me = static_cast<pid_t>(::syscall(SYS_gettid));
+            for (const auto &task : std::filesystem::directory_iterator("/proc/self/task")) {
+                const pid_t tid = static_cast<pid_t>(std::stol(task.path().filename().string()));
+                if (tid != me)
+                    sched_setaffinity(tid, sizeof others, &others);
+            }
+            if (self)
+                sched_setaffinity(0, sizeof *self, self);
+        };
+        pinAll(&cpu1, cpu0);
+        std::atomic<bool> spinning{false};
+        std::thread hog([&] {
+            sched_setaffinity(0, sizeof cpu0, &cpu0);
+            sched_param p{};
+            p.sched_priority = 50;
+            sched_setscheduler(0, SCHED_FIFO, &p);
+            spinning = true;
+            const auto until = std::chrono::steady_clock::now() + 150ms;
+            while (std::chrono::steady_clock::now() < until) {
+            }
+        });
+        while (!spinning.load())
+            std::this_thread::sleep_for(1ms);
+        std::this_thread::sleep_for(20ms); // the hog has CPU 0
+        (void)readHolding(*rig.client, 1, reg(RegisterId::Statusword), 1); // answered late, or timed out
+        hog.join();
+        pinAll(&all, all); // the next tests run as before
+        QVERIFY(QTest::qWaitFor([&] { return rig.bus->holdOffs() > 0; }, 2000));
+        qInfo("held off %.0f ms", rig.bus->lastHoldOff() * 1e3);
+        QVERIFY2(rig.bus->lastHoldOff() > 0.05 && rig.bus->lastHoldOff() < 1.0, qPrintable(QString::number(rig.bus->lastHoldOff())));
+        QVERIFY(readHolding(*rig.client, 1, reg(RegisterId::Statusword), 1).ok()); // and it serves on
     }
 
     void hangUp_failsThePort_andReopenServesOnANewPath()

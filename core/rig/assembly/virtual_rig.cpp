@@ -360,6 +360,22 @@ double VirtualRig::lastHoldOff() const
     return m_runner ? m_runner->lastHoldOff() : 0.0;
 }
 
+std::uint64_t VirtualRig::busHoldOffs() const
+{
+    std::uint64_t n = 0;
+    for (const auto &bus : m_buses)
+        n += bus->holdOffs();
+    return n;
+}
+
+double VirtualRig::lastBusHoldOff() const
+{
+    double longest = 0.0;
+    for (const auto &bus : m_buses)
+        longest = std::max(longest, bus->lastHoldOff());
+    return longest;
+}
+
 RtuBusServer *VirtualRig::busOfJoint(int joint) const
 {
     if (m_buses.empty() || joint < 0 || joint > 3)

@@ -149,6 +149,11 @@ public:
     [[nodiscard]] std::uint64_t holdOffs() const;
     /// [s] the longest lag of the latest hold-off (PacedRunner::lastHoldOff()).
     [[nodiscard]] double lastHoldOff() const;
+    /// Times this PC held a drive bus thread off, ready to run, for more than 25 ms, all buses together
+    /// (RtuBusServer::holdOffs()): its drives' replies went late meanwhile, as no real drive's would.
+    [[nodiscard]] std::uint64_t busHoldOffs() const;
+    /// [s] the longest wait for a CPU among the buses' latest hold-offs.
+    [[nodiscard]] double lastBusHoldOff() const;
 
     // --- fault injection (any thread) ---------------------------------------------------------------
     void setDriveSilent(int joint, bool silent);

@@ -1,10 +1,12 @@
 #include "core/rig/bus/rtu_bus_server.h"
 
 #include "core/modbus/rtu_frame.h"
+#include "core/platform/thread_cpu_clock.h"
 #include "core/platform/thread_scheduling.h"
 
 #include <array>
 #include <cerrno>
+#include <optional>
 #include <poll.h>
 #include <stdexcept>
 #include <sys/eventfd.h>
@@ -291,6 +293,16 @@ void RtuBusServer::threadMain()
     const std::chrono::nanoseconds silence = silenceWindow(m_config);
     std::array<std::uint8_t, 512> buffer{};
     modbus::RtuFrameAssembler::Stats reported{};
+    const platform::ThreadCpuClock cpu; // this thread's time ready but not run: hold-offs
+    std::optional<platform::ThreadCpuTimes> cpuBefore = cpu.read();
+    const auto countHoldOff = [&] {
+        const std::optional<platform::ThreadCpuTimes> now = cpu.read();
+        if (now && cpuBefore && now->waitNs - cpuBefore->waitNs > kHoldOffThreshold.count()) {
+            m_lastHoldOffNs.store(now->waitNs - cpuBefore->waitNs, std::memory_order_relaxed);
+            m_holdOffs.fetch_add(1, std::memory_order_release);
+        }
+        cpuBefore = now;
+    };
 
     const auto publishAssemblerStats = [&] {
         const auto &s = assembler.stats();
@@ -321,6 +333,7 @@ void RtuBusServer::threadMain()
         const int ready = ::ppoll(fds.data(), fds.size(), deadline ? &ts : nullptr, nullptr);
         if (ready < 0 && errno != EINTR)
             break;
+        countHoldOff();
         if ((fds[1].revents & POLLIN) != 0)
             drain(m_wakeFd);
         if ((fds[0].revents & POLLIN) != 0) {

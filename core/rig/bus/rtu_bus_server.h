@@ -63,6 +63,13 @@ public:
     [[nodiscard]] bool isRunning() const { return m_thread.joinable(); }
     /// Whether the serving thread got SCHED_FIFO, as the kernel reported it (false before start()).
     [[nodiscard]] bool realTime() const { return m_realTime.load(); }
+    /// Times this PC held the serving thread off, ready to run, for more than kHoldOffThreshold
+    /// (platform::ThreadCpuClock): a reply due meanwhile went late, as no real drive's would. Under
+    /// SCHED_FIFO only threads of the same or a higher priority (the rig's others) or the kernel do that.
+    [[nodiscard]] std::uint64_t holdOffs() const { return m_holdOffs.load(std::memory_order_acquire); }
+    /// [s] the wait for a CPU of the latest hold-off.
+    [[nodiscard]] double lastHoldOff() const { return double(m_lastHoldOffNs.load(std::memory_order_relaxed)) * 1e-9; }
+    static constexpr std::chrono::nanoseconds kHoldOffThreshold{25'000'000};
 
     /// The pty slave, e.g. "/dev/pts/7"; the symlink if one was configured.
     [[nodiscard]] std::string devicePath() const { return m_pty.slavePath(); }
@@ -136,6 +143,8 @@ private:
     int m_wakeFd = -1;
     std::atomic<bool> m_stop{false};
     std::atomic<bool> m_realTime{false};
+    std::atomic<std::uint64_t> m_holdOffs{0};
+    std::atomic<std::int64_t> m_lastHoldOffNs{0};
     std::thread m_thread;
 };
 
