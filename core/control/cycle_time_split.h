@@ -54,8 +54,14 @@ private:
                                           std::int64_t wallNs);
 /// "the motion thread ran 3 ms, waited 205 ms for a CPU and slept 12 ms"; empty when not known.
 [[nodiscard]] QString describeSplit(const CycleTimeSplit &split);
-/// Whether the split says this PC held the thread off (split.wait > kHeldOffReport).
-[[nodiscard]] inline bool heldOff(const CycleTimeSplit &split) { return split.known && split.wait > kHeldOffReport; }
+/// A split longer than this [s] spans idle time (no cycles ran: disconnected, reconnecting), not a cycle.
+inline constexpr double kLongestCycleSplit = 1.0;
+/// Whether the split says this PC held the thread off in one cycle (split.wait > kHeldOffReport). Not
+/// for a split that spans idle time: its wait is the sum of many small ones.
+[[nodiscard]] inline bool heldOff(const CycleTimeSplit &split)
+{
+    return split.known && split.wait > kHeldOffReport && split.wall <= kLongestCycleSplit;
+}
 /// The operator's message of a held-off cycle: starts with "machine stall:", as the rig's reports do.
 [[nodiscard]] QString heldOffMessage(const CycleTimeSplit &split);
 

@@ -305,9 +305,9 @@ void MotionController::processReads()
     const double period = m_lastSampleTime >= 0.0 ? m_sampleTime - m_lastSampleTime : 0.0;
     m_lastSampleTime = m_sampleTime;
     m_lastPeriod = period;
+    m_lastSplit = m_timeAccount.sample(steadyNs()); // where the thread's time went since the last cycle
     // A cycle that carried a device-control sequence is long by design; the statistics describe the
     // cyclic traffic only.
-    m_lastSplit = m_timeAccount.sample(steadyNs());
     if (period > 0.0 && !m_sequenceInCycle) {
         m_stats.addPeriod(period);
         if (period > kLateCyclePeriod) {

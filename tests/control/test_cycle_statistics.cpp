@@ -85,6 +85,9 @@ private slots:
             QLatin1String("machine stall: this PC did not run the motion thread for 205 ms of a 220 ms control cycle although it was ready to run")));
         // At the threshold: not held off. Counters that went back (a reread thread) read as zero.
         QVERIFY(!control::heldOff(control::splitBetween({0, 0}, {0, 25'000'000}, 60'000'000)));
+        // 40 ms of waits summed over 5 s without cycles (reconnecting): no cycle was held off.
+        QVERIFY(!control::heldOff(control::splitBetween({0, 0}, {0, 40'000'000}, 5'000'000'000)));
+        QVERIFY(control::heldOff(control::splitBetween({0, 0}, {0, 40'000'000}, 900'000'000)));
         const control::CycleTimeSplit back = control::splitBetween(after, before, -5);
         QCOMPARE(back.run, 0.0);
         QCOMPARE(back.wait, 0.0);
