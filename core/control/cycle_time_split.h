@@ -63,6 +63,23 @@ inline constexpr double kLongestCycleSplit = 1.0;
     return split.known && split.wait > kHeldOffReport && split.wall <= kLongestCycleSplit;
 }
 /// The operator's message of a held-off cycle: starts with "machine stall:", as the rig's reports do.
-[[nodiscard]] QString heldOffMessage(const CycleTimeSplit &split);
+/// `heldBack` more such cycles since the last report are named at the end.
+[[nodiscard]] QString heldOffMessage(const CycleTimeSplit &split, std::uint64_t heldBack = 0);
+
+/// One report per `interval` at most, so that a PC that starves the thread for seconds gives an alarm
+/// every 250 ms, not one per cycle; the ones held back are counted into the next.
+class ReportLimiter
+{
+public:
+    explicit ReportLimiter(std::int64_t intervalNs = 250'000'000) : m_intervalNs(intervalNs) {}
+    /// At `nowNs`: the number of reports held back since the last one if this one is to be made,
+    /// nothing if it is held back (and counted).
+    [[nodiscard]] std::optional<std::uint64_t> admit(std::int64_t nowNs);
+
+private:
+    std::int64_t m_intervalNs;
+    std::optional<std::int64_t> m_lastNs;
+    std::uint64_t m_heldBack = 0;
+};
 
 } // namespace deltapick::control

@@ -318,9 +318,11 @@ void MotionController::processReads()
     }
     if (heldOff(m_lastSplit)) { // a device-control cycle too: its drives ran on meanwhile as well
         m_stats.addHeldOff(m_lastSplit.wait);
-        const QString message = heldOffMessage(m_lastSplit);
-        qCWarning(lcMotion).noquote() << message;
-        emit machineStall(message);
+        if (const auto heldBack = m_stallReports.admit(steadyNs())) {
+            const QString message = heldOffMessage(m_lastSplit, *heldBack);
+            qCWarning(lcMotion).noquote() << message;
+            emit machineStall(message);
+        }
     }
     m_sequenceInCycle = false;
 

@@ -104,7 +104,8 @@ signals:
     void statisticsUpdated(const deltapick::control::CycleStatistics &statistics);
     void jogLimited(const QString &message);
     /// This PC held the motion thread off, ready to run, for more than kHeldOffReport in one cycle
-    /// (cycle_time_split.h); `message` starts with "machine stall:".
+    /// (cycle_time_split.h); `message` starts with "machine stall:". At most every 250 ms: the
+    /// cycles held back meanwhile are counted into the next message (and all are in statistics()).
     void machineStall(const QString &message);
 
 private:
@@ -169,6 +170,7 @@ private:
     double m_lastPeriod = 0.0; ///< this cycle's sample-to-sample period [s] (telemetry)
     CycleTimeAccount m_timeAccount; ///< where the thread's time went between two cycles
     CycleTimeSplit m_lastSplit;     ///< ... in this cycle
+    ReportLimiter m_stallReports;   ///< machineStall() at most every 250 ms
     bool m_referenced = false;
     std::int64_t m_startNs = 0; ///< steady clock at construction [ns]
     QTimer m_cycleTimer;

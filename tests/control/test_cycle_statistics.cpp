@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 using namespace deltapick;
 
@@ -96,6 +97,21 @@ private slots:
         // Unknown (the first cycle, or no counters): nothing to say, never held off.
         QVERIFY(control::describeSplit({}).isEmpty());
         QVERIFY(!control::heldOff({}));
+    }
+
+    void stallReports_onePerInterval_theHeldBackCountedIntoTheNext()
+    {
+        control::ReportLimiter limiter(250'000'000);
+        constexpr std::int64_t ms = 1'000'000;
+        QCOMPARE(limiter.admit(1000 * ms), std::optional<std::uint64_t>(0)); // the first
+        QVERIFY(!limiter.admit(1040 * ms).has_value());                     // a cycle later: held back
+        QVERIFY(!limiter.admit(1200 * ms).has_value());
+        QCOMPARE(limiter.admit(1250 * ms), std::optional<std::uint64_t>(2)); // an interval on: 2 held back
+        QCOMPARE(limiter.admit(5000 * ms), std::optional<std::uint64_t>(0));
+        QCOMPARE(limiter.admit(4000 * ms), std::optional<std::uint64_t>(0)); // a clock that went back: report
+        const control::CycleTimeSplit s = control::splitBetween({0, 0}, {0, 60'000'000}, 80'000'000);
+        QVERIFY(control::heldOffMessage(s, 3).endsWith(QLatin1String("(docs/reliability.md) (3 more held-off cycles since the last report)")));
+        QVERIFY(control::heldOffMessage(s, 0).endsWith(QLatin1String("(docs/reliability.md)")));
     }
 
     void account_firstSampleIsUnknown_thenSplitsTheCallingThread()

@@ -7,6 +7,7 @@
 
 #include <QStandardPaths>
 
+#include <QElapsedTimer>
 #include <QThread>
 
 #include <pthread.h>
@@ -351,6 +352,41 @@ private slots:
         QVERIFY(s.heldOffCycles >= 1);
         QVERIFY2(s.longestHeldOff > 0.1, qPrintable(QString::number(s.longestHeldOff)));
         QVERIFY(s.longestHeldOff < 1.0);
+
+        // Starved again and again for 2.2 s (16 bursts of 60 ms, 80 ms apart for a cycle to finish: each
+        // holds off a cycle): one report per 250 ms at most, the cycles held back meanwhile counted.
+        QTest::qWait(400); // past the last report's interval
+        const qsizetype reportsBefore = stalls.count();
+        QElapsedTimer burstClock;
+        burstClock.start();
+        std::thread bursts([] {
+            cpu_set_t set;
+            CPU_ZERO(&set);
+            CPU_SET(0, &set);
+            pthread_setaffinity_np(pthread_self(), sizeof set, &set);
+            sched_param p{};
+            p.sched_priority = 50;
+            sched_setscheduler(0, SCHED_FIFO, &p);
+            for (int i = 0; i < 16; ++i) {
+                const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(60);
+                while (std::chrono::steady_clock::now() < until) {
+                }
+                std::this_thread::sleep_for(std::chrono::milliseconds(80));
+            }
+        });
+        bursts.join();
+        QTest::qWait(300); // the reports of the last cycles arrive
+        const double windowMs = double(burstClock.elapsed());
+        control::CycleStatistics after;
+        QMetaObject::invokeMethod(f.controller, [&] { after = f.controller->statistics(); }, Qt::BlockingQueuedConnection);
+        const auto reports = std::uint64_t(stalls.count() - reportsBefore);
+        const std::uint64_t cycles = after.heldOffCycles - s.heldOffCycles;
+        qInfo("bursts: %llu held-off cycles, %llu reports in %.0f ms", static_cast<unsigned long long>(cycles),
+              static_cast<unsigned long long>(reports), windowMs);
+        const auto bound = std::uint64_t(windowMs / 250.0) + 1;
+        QVERIFY2(cycles > bound, "the bursts held off too few cycles to test the limit");
+        QVERIFY(reports <= bound);
+        QVERIFY(reports >= 1);
     }
 
     void blockedGuiThread_doesNotStopTheControlLoop()
