@@ -23,6 +23,32 @@ using namespace deltapick;
 using namespace deltapick::testing;
 using control::MotionState;
 
+namespace {
+
+/// A SCHED_FIFO 50 thread on CPU 0 spins `bursts` times for `spin`, `gap` apart, and returns when done:
+/// a thread pinned there, below that priority, is ready and not run meanwhile.
+void hogCpu0(int bursts, std::chrono::milliseconds spin, std::chrono::milliseconds gap)
+{
+    std::thread hog([=] {
+        cpu_set_t set;
+        CPU_ZERO(&set);
+        CPU_SET(0, &set);
+        pthread_setaffinity_np(pthread_self(), sizeof set, &set);
+        sched_param p{};
+        p.sched_priority = 50;
+        sched_setscheduler(0, SCHED_FIFO, &p);
+        for (int i = 0; i < bursts; ++i) {
+            const auto until = std::chrono::steady_clock::now() + spin;
+            while (std::chrono::steady_clock::now() < until) {
+            }
+            std::this_thread::sleep_for(gap);
+        }
+    });
+    hog.join();
+}
+
+} // namespace
+
 class TestMotionOnRig : public QObject
 {
     Q_OBJECT
@@ -331,19 +357,7 @@ private slots:
         QCOMPARE(pinned.load(), 0);
         QTest::qWait(300); // cycles on CPU 0
         QCOMPARE(stalls.count(), 0);
-        std::thread hog([] {
-            cpu_set_t set;
-            CPU_ZERO(&set);
-            CPU_SET(0, &set);
-            pthread_setaffinity_np(pthread_self(), sizeof set, &set);
-            sched_param p{};
-            p.sched_priority = 50;
-            sched_setscheduler(0, SCHED_FIFO, &p);
-            const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(150);
-            while (std::chrono::steady_clock::now() < until) {
-            }
-        });
-        hog.join();
+        hogCpu0(1, std::chrono::milliseconds(150), std::chrono::milliseconds(0));
         QVERIFY(QTest::qWaitFor([&] { return stalls.count() > 0; }, 3000));
         const QString message = stalls.first().at(0).toString();
         QVERIFY2(message.startsWith(QLatin1String("machine stall: this PC did not run the motion thread for ")), qPrintable(message));
@@ -359,22 +373,7 @@ private slots:
         const qsizetype reportsBefore = stalls.count();
         QElapsedTimer burstClock;
         burstClock.start();
-        std::thread bursts([] {
-            cpu_set_t set;
-            CPU_ZERO(&set);
-            CPU_SET(0, &set);
-            pthread_setaffinity_np(pthread_self(), sizeof set, &set);
-            sched_param p{};
-            p.sched_priority = 50;
-            sched_setscheduler(0, SCHED_FIFO, &p);
-            for (int i = 0; i < 16; ++i) {
-                const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(60);
-                while (std::chrono::steady_clock::now() < until) {
-                }
-                std::this_thread::sleep_for(std::chrono::milliseconds(80));
-            }
-        });
-        bursts.join();
+        hogCpu0(16, std::chrono::milliseconds(60), std::chrono::milliseconds(80));
         QTest::qWait(300); // the reports of the last cycles arrive
         const double windowMs = double(burstClock.elapsed());
         control::CycleStatistics after;
